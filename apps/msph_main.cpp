@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
   msph::SweepOptions so;
   auto* sweep = app.add_subcommand("sweep", "run the cross product of scene variations (resumable)");
   sweep->add_option("scene", so.scene, "scene file (TOML)")->required();
-  sweep->add_option("--vary", so.vary, "key.path=v1,v2,... (repeatable; the cross product is run)");
+  sweep->add_option("--vary", so.vary, "key.path=v1,v2,... (repeatable; the cross product is run); k1:k2=a1:a2,b1:b2 varies keys together");
   sweep->add_option("--set", so.overrides, "override a scene key for every point (repeatable)");
   sweep->add_option("--report", so.report, "summary keys to show in sweep.md (repeatable)");
   sweep->add_option("--out", so.out_dir, "output folder (default out/sweep_<scene name>)");

@@ -21,7 +21,7 @@ namespace msph {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> split_values(const std::string& list) {
+std::vector<std::string> split_values(const std::string& list, char separator) {
   std::vector<std::string> out;
   std::string cur;
   int depth = 0;
@@ -35,7 +35,7 @@ std::vector<std::string> split_values(const std::string& list) {
       ++depth;
     } else if (c == ']' || c == '}') {
       --depth;
-    } else if (c == ',' && depth == 0) {
+    } else if (c == separator && depth == 0) {
       out.push_back(cur);
       cur.clear();
       continue;
@@ -48,9 +48,14 @@ std::vector<std::string> split_values(const std::string& list) {
 
 namespace {
 
+// One axis of the cross product. A linked axis varies several keys together ("k1:k2=a1:a2,b1:b2",
+// e.g. the spacings of two bodies and of a measurement layer): values[i] holds the ':'-joined
+// tuple as written, parts[i] its pieces, one per key.
 struct Axis {
-  std::string key;
+  std::string name;               // as written before '=' (the CSV/table column)
+  std::vector<std::string> keys;  // name split at ':'
   std::vector<std::string> values;
+  std::vector<std::vector<std::string>> parts;
 };
 
 struct Point {
@@ -64,7 +69,7 @@ std::string folder_name(const std::vector<Axis>& axes, const std::vector<std::st
   std::string s;
   for (std::size_t a = 0; a < axes.size(); ++a) {
     if (!s.empty()) s += "__";
-    s.append(axes[a].key).append("=").append(values[a]);
+    s.append(axes[a].name).append("=").append(values[a]);
   }
   for (char& c : s)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '=' || c == '-' || c == '_')) c = '_';
@@ -135,14 +140,14 @@ void write_tables(const SweepOptions& opt, const std::string& out, const std::ve
     return v ? fmt::format("{:.9g}", *v) : std::string();
   };
   std::string csv;
-  for (const auto& a : axes) csv += csv_cell(a.key) + ",";
+  for (const auto& a : axes) csv += csv_cell(a.name) + ",";
   csv += "status,folder";
   for (const auto& k : cost) csv.append(",").append(k);
   for (const auto& k : numeric) csv.append(",").append(k);
   csv += "\n";
   std::string md = fmt::format("# msph sweep of {}\n\nFixed overrides: {}\n\n|", opt.scene,
                                opt.overrides.empty() ? std::string("none") : fmt::format("`{}`", fmt::join(opt.overrides, "`, `")));
-  for (const auto& a : axes) md += fmt::format(" {} |", a.key);
+  for (const auto& a : axes) md += fmt::format(" {} |", a.name);
   md += " status | particles | steps | wall s | particle-steps/s |";
   for (const auto& k : opt.report) md += fmt::format(" {} |", k);
   md += "\n|";
@@ -184,11 +189,23 @@ int sweep_command(const SweepOptions& opt) {
       const auto eq = v.find('=');
       if (eq == std::string::npos || eq == 0 || eq + 1 == v.size())
         throw SceneError(fmt::format("msph sweep: --vary {}: expected key.path=v1,v2,...", v));
-      Axis a{v.substr(0, eq), split_values(v.substr(eq + 1))};
-      for (const auto& x : a.values)
+      Axis a;
+      a.name = v.substr(0, eq);
+      a.keys = split_values(a.name, ':');
+      a.values = split_values(v.substr(eq + 1));
+      for (const auto& k : a.keys)
+        if (k.empty()) throw SceneError(fmt::format("msph sweep: --vary {}: empty key in the ':'-linked list", v));
+      for (const auto& x : a.values) {
         if (x.empty()) throw SceneError(fmt::format("msph sweep: --vary {}: empty value in the list", v));
+        a.parts.push_back(split_values(x, ':'));
+        if (a.parts.back().size() != a.keys.size())
+          throw SceneError(fmt::format("msph sweep: --vary {}: value {} has {} ':'-separated parts for {} linked keys", v, x,
+                                       a.parts.back().size(), a.keys.size()));
+      }
       for (const auto& b : axes)
-        if (b.key == a.key) throw SceneError(fmt::format("msph sweep: --vary {}: key varied twice", a.key));
+        for (const auto& k : a.keys)
+          if (std::find(b.keys.begin(), b.keys.end(), k) != b.keys.end())
+            throw SceneError(fmt::format("msph sweep: --vary {}: key varied twice", k));
       axes.push_back(a);
     }
     // cross product, the last axis fastest
@@ -198,7 +215,8 @@ int sweep_command(const SweepOptions& opt) {
       p.overrides = opt.overrides;
       for (std::size_t a = 0; a < axes.size(); ++a) {
         p.values.push_back(axes[a].values[idx[a]]);
-        p.overrides.push_back(axes[a].key + "=" + axes[a].values[idx[a]]);
+        for (std::size_t k = 0; k < axes[a].keys.size(); ++k)
+          p.overrides.push_back(axes[a].keys[k] + "=" + axes[a].parts[idx[a]][k]);
       }
       p.child.scene = opt.scene;
       p.child.out_dir = (fs::path(out) / folder_name(axes, p.values)).string();

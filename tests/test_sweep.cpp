@@ -85,6 +85,32 @@ BOOST_AUTO_TEST_CASE(cross_product_resumes) {
   BOOST_TEST(out.find("4 completed before, 2 to run") != std::string::npos);
 }
 
+BOOST_AUTO_TEST_CASE(linked_keys_vary_together) {
+  BOOST_TEST((split_values("a:b", ':') == std::vector<std::string>{"a", "b"}));
+  const auto dir = test::temp_dir("sweep_linked");
+  const std::string base = "sweep " + test::source_path("verification/elastic_wave/bar_1d.toml") +
+                           " --vary scheme.kernel:scheme.h_over_dx=cubic_spline:2.0,wendland_c2:1.6 --jobs 2 --out " + dir.string();
+  std::string err, out;
+  BOOST_REQUIRE_MESSAGE(test::run_msph(base, &err, &out) == 0, err);
+  BOOST_TEST(out.find("2 points") != std::string::npos);  // a zip, not a 2 x 2 product
+  auto rows = lines(dir / "sweep.csv");
+  BOOST_REQUIRE(rows.size() == 3u);
+  const auto head = cells(rows[0]);
+  BOOST_TEST(head[0] == "scheme.kernel:scheme.h_over_dx");
+  const auto h = static_cast<std::size_t>(std::find(head.begin(), head.end(), "h_over_dx") - head.begin());
+  BOOST_REQUIRE(h < head.size());
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const auto c = cells(rows[r]);
+    // each run received both parts of its tuple: the summary's h_over_dx is the tuple's second part
+    BOOST_TEST(std::stod(c[h]) == std::stod(c[0].substr(c[0].find(':') + 1)));
+  }
+  // a tuple with the wrong number of parts is refused before anything runs
+  BOOST_TEST(test::run_msph("sweep " + test::source_path("verification/elastic_wave/bar_1d.toml") +
+                                " --vary scheme.kernel:scheme.h_over_dx=cubic_spline --out " + dir.string() + "/bad",
+                            &err) == 2);
+  BOOST_TEST(err.find("linked keys") != std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(bad_variation_is_refused_before_running) {
   const auto dir = test::temp_dir("sweep_bad");
   std::string err;

@@ -36,9 +36,10 @@ class BodyContact final : public Package<Dim> {
     const NeighbourList& list = nb_.contact_list();
     const Domain<Dim>& dom = nb_.domain();
     const std::size_t n = s.size();
-    double energy = 0.0;
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : energy)
+    pair_energy_.resize(n);
+#pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i) {
+      double energy = 0.0;
       Vec<Dim> f = Vec<Dim>::Zero();
       for (const Index j : list.row(i)) {
         if (j >= n) continue;  // a ghost
@@ -52,8 +53,11 @@ class BodyContact final : public Package<Dim> {
         energy += 0.25 * k * (d - rr) * (d - rr);  // each pair is visited twice
       }
       r.dv[i] += f / s.m[i];
+      pair_energy_[i] = energy;
     }
-    energy_ = energy;
+    // summed in particle order, not by an OpenMP reduction: the same bits for any thread count
+    energy_ = 0.0;
+    for (std::size_t i = 0; i < n; ++i) energy_ += pair_energy_[i];
   }
 
   void series_header(std::vector<std::string>& h) const override { h.push_back("contact_energy"); }
@@ -63,6 +67,7 @@ class BodyContact final : public Package<Dim> {
   const NeighbourSearch<Dim>& nb_;
   double h_over_dx_, eps_;
   double energy_ = 0.0;
+  std::vector<double> pair_energy_;  // per particle, kept between evaluations (no allocation per step)
 };
 
 }  // namespace msph

@@ -74,7 +74,7 @@ std::string measured(const fs::path& summary) {
     const bool skip = in_split || line.find("wall_time_s") != std::string::npos ||
                       line.find("particle_steps_per_s") != std::string::npos ||
                       line.find("restarted_from_step") != std::string::npos ||
-                      line.find("peak_memory") != std::string::npos;
+                      line.find("peak_memory") != std::string::npos || line.find("\"threads\"") != std::string::npos;
     if (in_split && line.find('}') != std::string::npos) in_split = false;
     if (!skip) out += line + "\n";
   }
@@ -166,6 +166,27 @@ BOOST_AUTO_TEST_CASE(msph_terminated_and_restarted_is_bit_identical) {
                    "--set scheme.method=msph --set scheme.order=2 --set bodies.0.spacing=5.08e-4 "
                    "--set simulation.end_time=2e-5 --set output.checkpoint_interval=1e-6 --set output.snapshot_interval=4e-6",
                    SIGTERM);
+}
+
+// Thread-count independence (issue #8's bit-reproducible runs): every per-particle rate is a
+// gather over a neighbour list whose order does not depend on the threads, and the only
+// reductions that feed the dynamics are min / max / integer counts (diagnostic sums run in
+// particle order), so a run with 2 threads must end with the same bits as one with 1.
+void same_bits_for_any_thread_count(const std::string& name, const std::string& sets) {
+  const fs::path dir = test::temp_dir("threads_" + name);
+  const std::string run = "run " + kScene + " " + sets + " --quiet";
+  std::string err;
+  BOOST_REQUIRE_MESSAGE(test::run_msph(run + " --threads 1 --out " + (dir / "t1").string(), &err) == 0, err);
+  BOOST_REQUIRE_MESSAGE(test::run_msph(run + " --threads 2 --out " + (dir / "t2").string(), &err) == 0, err);
+  BOOST_TEST(test::read_text(dir / "t2" / "summary.json").find("\"threads\": 2") != std::string::npos);
+  require_identical(dir / "t1", dir / "t2");
+}
+
+BOOST_AUTO_TEST_CASE(classic_same_bits_on_one_and_two_threads) { same_bits_for_any_thread_count("classic", kClassic); }
+
+BOOST_AUTO_TEST_CASE(msph_same_bits_on_one_and_two_threads) {
+  same_bits_for_any_thread_count("msph", "--set scheme.method=msph --set scheme.order=2 --set bodies.0.spacing=5.08e-4 "
+                                         "--set simulation.end_time=2e-5 --set output.snapshot_interval=4e-6");
 }
 
 BOOST_AUTO_TEST_CASE(unusable_checkpoints_are_refused) {

@@ -93,6 +93,8 @@ std::unique_ptr<Run<Dim>> build_run(Scene& scene, const BuildLimits& limits) {
   const double h_over_dx = sch.number("h_over_dx", 1.3, Range::closed(0.5, 4.0));
   run->integrator = sch.choice("integrator", "leapfrog", Integrator<Dim>::names());
   const double cfl = sch.number("cfl", 0.3, Range::open_closed(0.0, 2.0));
+  // candidate lists kept over evaluations (core/neighbour_search.hpp); results are unchanged
+  const double neighbour_skin = sch.number("neighbour_skin", 0.2, Range::closed(0.0, 1.0));
   ClassicSphOptions opt;
   opt.viscosity.alpha = sch.number("av_alpha", 1.0, Range::non_negative());
   opt.viscosity.beta = sch.number("av_beta", 2.0, Range::non_negative());
@@ -351,6 +353,7 @@ std::unique_ptr<Run<Dim>> build_run(Scene& scene, const BuildLimits& limits) {
   // packages: neighbours, scheme, materials, boundaries, time-step votes
   const double kappa = kernels::kernel_support(run->kernel);
   auto nb = std::make_unique<NeighbourSearch<Dim>>(domain, kappa, planes);
+  nb->set_skin(neighbour_skin);
   sim.neighbours = nb.get();
   auto scheme = run->method == "msph" ? make_msph_scheme<Dim>(run->kernel, run->order, *nb, opt)
                                       : make_classic_scheme<Dim>(run->kernel, *nb, opt);

@@ -11,7 +11,23 @@
 // Planes serve as the axis of the axisymmetric mode (r = 0), symmetry planes, and rigid
 // frictionless walls; a wall mirrors only particles in compression (p >= 0), so that it pushes
 // and never pulls.
+//
+// Candidate lists with a skin (scheme.neighbour_skin = s > 0; Verlet 1967, Phys. Rev. 159:98,
+// the "neighbour list" with a shell): the cells are binned, and the ghosts made, for the
+// enlarged smoothing lengths H_i = (1 + s) h_i at positions x0, and kept as candidate lists
+// while every particle satisfies
+//   |x_i - x0_i| + (kappa/2) h_i <= (kappa/2) H0_i,
+// which guarantees that every pair within kappa (h_i + h_j) / 2 now was within
+// kappa (H0_i + H0_j) / 2 at the build (triangle inequality, summed over i and j; ghosts move
+// with their sources). Each evaluation then only refreshes the ghost positions and filters the
+// candidates by the exact criterion above (and the walls' p >= 0 rule): the filtered rows are
+// the rows a rebuild would give, in the same ascending order, so a run with a skin has the
+// same bits as one without (asserted in test_restart). The trade: a filter pass over
+// (1 + s)^d times the pairs per evaluation instead of a cell sweep, and a rebuild when the
+// fastest particle has moved (kappa/2) s h.
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "core/cell_list.hpp"
@@ -37,41 +53,29 @@ class NeighbourSearch final : public Package<Dim> {
   void prepare(ParticleState<Dim>& s, double /*t*/) override {
     if (domain_.any_periodic())
       for (auto& x : s.x) domain_.wrap(x);
-    n_ = s.size();
-    src_.clear();
-    mask_.clear();
-    if (planes_.empty()) {
-      cells_.build(s.x, s.h, kappa_, domain_);
+    if (skin_ > 0.0) {
+      if (!(valid_ && s.size() == n_ && candidates_valid(s))) build(s, candidates_);
+      refresh_ghosts(s);
+      filter();
     } else {
-      const double hmax = n_ ? *std::max_element(s.h.begin(), s.h.end()) : 0.0;
-      const double reach = kappa_ * hmax;
-      xe_.assign(s.x.begin(), s.x.end());
-      he_.assign(s.h.begin(), s.h.end());
-      // Plane by plane, mirror the real particles and the ghosts made so far, so that the
-      // corners of several planes get their composite images (e.g. the (-x, -y) copy of a
-      // quarter cylinder).
-      for (std::size_t k = 0; k < planes_.size(); ++k) {
-        const MirrorPlane& pl = planes_[k];
-        const std::size_t count = xe_.size();
-        for (std::size_t j = 0; j < count; ++j) {
-          const Index source = j < n_ ? static_cast<Index>(j) : src_[j - n_];
-          const double d = xe_[j][pl.axis] - pl.position;
-          if (std::abs(d) >= reach || (pl.wall && s.p[source] < 0.0)) continue;
-          Vec<Dim> g = xe_[j];
-          g[pl.axis] = pl.position - d;
-          xe_.push_back(g);
-          he_.push_back(s.h[source]);
-          src_.push_back(source);
-          mask_.push_back(static_cast<std::uint32_t>((j < n_ ? 0u : mask_[j - n_]) | (1u << k)));
-        }
-      }
-      cells_.build(xe_, he_, kappa_, domain_);
+      build(s, list_);
     }
-    cells_.neighbours(list_);
     if (separate_bodies_) split_by_body(s);
   }
 
-  // Bodies that meet through a contact model rather than the SPH sums (scheme.contact =
+  // Candidate lists kept while the particles stay within the skin (see the header); 0: a new
+  // cell search every evaluation.
+  void set_skin(double skin) {
+    skin_ = skin;
+    valid_ = false;
+  }
+  double skin() const { return skin_; }
+  // Cell searches made so far (every evaluation without a skin).
+  std::size_t builds() const { return builds_; }
+
+  void on_reorder(const std::vector<Index>& /*order*/) override { valid_ = false; }
+
+  // Bodies that meet through a contact model  // Bodies that meet through a contact model rather than the SPH sums (scheme.contact =
   // "penalty"): list() then keeps the pairs of one body (and the ghosts of that body), and
   // contact_list() the pairs of particles of different bodies.
   void set_separate_bodies(bool on) { separate_bodies_ = on; }
@@ -112,6 +116,134 @@ class NeighbourSearch final : public Package<Dim> {
   }
 
  private:
+  // Cell search into out: ghosts of every plane, then the lists for h (no skin) or the
+  // candidates for H = (1 + skin) h, whose positions and h are kept as x0_, h0_.
+  void build(const ParticleState<Dim>& s, NeighbourList& out) {
+    ++builds_;
+    n_ = s.size();
+    src_.clear();
+    mask_.clear();
+    const double grow = 1.0 + skin_;
+    const bool candidates = skin_ > 0.0;
+    if (candidates) {
+      x0_.assign(s.x.begin(), s.x.end());
+      h0_.assign(s.h.begin(), s.h.end());
+      valid_ = true;
+    }
+    if (planes_.empty() && !candidates) {
+      cells_.build(s.x, s.h, kappa_, domain_);
+    } else {
+      const double hmax = n_ ? *std::max_element(s.h.begin(), s.h.end()) : 0.0;
+      const double reach = kappa_ * (candidates ? grow * hmax : hmax);
+      xe_.assign(s.x.begin(), s.x.end());
+      he_.assign(s.h.begin(), s.h.end());
+      // Plane by plane, mirror the real particles and the ghosts made so far, so that the
+      // corners of several planes get their composite images (e.g. the (-x, -y) copy of a
+      // quarter cylinder). With a skin the walls' p >= 0 rule is applied by the filter.
+      for (std::size_t k = 0; k < planes_.size(); ++k) {
+        const MirrorPlane& pl = planes_[k];
+        const std::size_t count = xe_.size();
+        for (std::size_t j = 0; j < count; ++j) {
+          const Index source = j < n_ ? static_cast<Index>(j) : src_[j - n_];
+          const double d = xe_[j][pl.axis] - pl.position;
+          if (std::abs(d) >= reach || (pl.wall && !candidates && s.p[source] < 0.0)) continue;
+          Vec<Dim> g = xe_[j];
+          g[pl.axis] = pl.position - d;
+          xe_.push_back(g);
+          he_.push_back(s.h[source]);
+          src_.push_back(source);
+          mask_.push_back(static_cast<std::uint32_t>((j < n_ ? 0u : mask_[j - n_]) | (1u << k)));
+        }
+      }
+      if (candidates)
+        for (double& h : he_) h *= grow;
+      cells_.build(xe_, he_, kappa_, domain_);
+    }
+    cells_.neighbours(out);
+  }
+
+  // True while |x_i - x0_i| + (kappa/2) h_i <= (kappa/2) (1 + skin) h0_i for every particle
+  // (with a relative allowance of 1e-9 for the rounding of the sums).
+  bool candidates_valid(const ParticleState<Dim>& s) const {
+    const double half_kappa = 0.5 * kappa_, grow = 1.0 + skin_;
+    const std::size_t n = s.size();
+    std::size_t bad = 0;
+#pragma omp parallel for schedule(static) reduction(+ : bad)
+    for (std::size_t i = 0; i < n; ++i)
+      bad += domain_.separation(s.x[i], x0_[i]).norm() + half_kappa * s.h[i] > (1.0 - 1e-9) * half_kappa * grow * h0_[i];
+    return bad == 0;
+  }
+
+  // Current positions, smoothing lengths and activity of particles and ghosts: ghosts from their
+  // sources, reflected across their planes in the order they were made (the same operations
+  // as in build()); a ghost across a wall is inactive while its source is in tension.
+  void refresh_ghosts(const ParticleState<Dim>& s) {
+    const std::size_t ne = n_ + src_.size();
+    xe_.resize(ne);
+    hc_.resize(ne);
+    active_.assign(ne, 1);
+    std::copy(s.x.begin(), s.x.end(), xe_.begin());
+    std::copy(s.h.begin(), s.h.end(), hc_.begin());
+    std::uint32_t walls = 0;
+    for (std::size_t k = 0; k < planes_.size(); ++k)
+      if (planes_[k].wall) walls |= 1u << k;
+    for (std::size_t g = 0; g < src_.size(); ++g) {
+      Vec<Dim> v = s.x[src_[g]];
+      for (std::size_t k = 0; k < planes_.size(); ++k)
+        if (mask_[g] & (1u << k)) {
+          const double d = v[planes_[k].axis] - planes_[k].position;
+          v[planes_[k].axis] = planes_[k].position - d;
+        }
+      xe_[n_ + g] = v;
+      hc_[n_ + g] = s.h[src_[g]];
+      if ((mask_[g] & walls) && s.p[src_[g]] < 0.0) active_[n_ + g] = 0;
+    }
+  }
+
+  // The exact lists from the candidates: |x_i - x_j|^2 < (kappa (h_i + h_j) / 2)^2 with the
+  // operations of the cell list (CellList::sweep), active partners only. One branch-free pass
+  // writes each row in place at its candidate offset; a serial pass closes the gaps.
+  void filter() {
+    if (domain_.any_periodic()) filter_rows<true>();
+    else filter_rows<false>();
+  }
+  template <bool Periodic>
+  void filter_rows() {
+    const double half_kappa = 0.5 * kappa_;
+    const std::size_t* const co = candidates_.offset.data();
+    const Index* const cand = candidates_.index.data();
+    const Vec<Dim>* const x = xe_.data();
+    const double* const h = hc_.data();
+    const std::uint8_t* const active = active_.data();
+    list_.index.resize(candidates_.pairs());  // row i writes at w <= k < co[i + 1]: its own range
+    list_.offset.resize(n_ + 1);
+    Index* const out = list_.index.data();
+    std::size_t* const count = list_.offset.data() + 1;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n_; ++i) {
+      const Vec<Dim> xi = x[i];
+      const double hi = h[i];
+      std::size_t w = co[i];
+      for (std::size_t k = co[i]; k < co[i + 1]; ++k) {
+        const Index j = cand[k];
+        Vec<Dim> d;
+        if constexpr (Periodic) d = domain_.separation(xi, x[j]);
+        else d = xi - x[j];
+        const double r = half_kappa * (hi + h[j]);
+        out[w] = j;
+        w += (d.squaredNorm() < r * r) & (active[j] != 0);
+      }
+      count[i] = w - co[i];
+    }
+    list_.offset[0] = 0;
+    for (std::size_t i = 0; i < n_; ++i) {
+      const std::size_t c = count[i];
+      if (list_.offset[i] != co[i] && c) std::memmove(out + list_.offset[i], out + co[i], c * sizeof(Index));
+      list_.offset[i + 1] = list_.offset[i] + c;
+    }
+    list_.index.resize(list_.offset[n_]);
+  }
+
   void split_by_body(const ParticleState<Dim>& s) {
     auto body_of = [&](Index j) { return s.body[j < n_ ? j : src_[j - n_]]; };
     NeighbourList& same = same_;  // scratch kept between steps: no allocation once sized
@@ -128,21 +260,29 @@ class NeighbourSearch final : public Package<Dim> {
   }
 
  public:
-  // Particle order by cell from the last build, real particles only (for ParticleState::reorder).
-  std::vector<Index> cell_order() const {
-    std::vector<Index> o = cells_.cell_order();
-    if (!src_.empty()) o.erase(std::remove_if(o.begin(), o.end(), [&](Index k) { return k >= n_; }), o.end());
-    return o;
+  // Particle order by cell of the current positions and smoothing lengths, real particles only
+  // (for ParticleState::reorder): a function of the state alone, so that runs with and without
+  // a skin, and restarted runs, reorder alike.
+  std::vector<Index> cell_order(const ParticleState<Dim>& s) {
+    order_cells_.build(s.x, s.h, kappa_, domain_);
+    return order_cells_.cell_order();
   }
 
  private:
   Domain<Dim> domain_;
   double kappa_;
   std::vector<MirrorPlane> planes_;
-  CellList<Dim> cells_;
-  NeighbourList list_, contact_, same_;
+  CellList<Dim> cells_, order_cells_;
+  NeighbourList list_, contact_, same_, candidates_;
   bool separate_bodies_ = false;
   std::size_t n_ = 0;
+  double skin_ = 0.0;
+  bool valid_ = false;  // candidates_ usable (skin > 0; reset on reorder and removal)
+  std::size_t builds_ = 0;
+  std::vector<Vec<Dim>> x0_;  // positions and h at the last candidate build
+  std::vector<double> h0_;
+  std::vector<double> hc_;            // current h of particles and ghosts (skin mode)
+  std::vector<std::uint8_t> active_;  // 0: a ghost across a wall of a source in tension
   std::vector<Vec<Dim>> xe_;
   std::vector<double> he_;
   std::vector<Index> src_;

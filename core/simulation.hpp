@@ -168,11 +168,9 @@ struct Simulation {
     for (auto& m : measurements) m->on_reorder(state);
   }
 
-  // Reorders by the cells of the last neighbour search; skipped when particles were removed
-  // since (that search's order names indices that no longer exist).
+  // Reorders by the cells of the current positions (NeighbourSearch::cell_order).
   void reorder() {
-    if (neighbours->real_count() != state.size()) return;
-    apply_order(neighbours->cell_order());
+    apply_order(neighbours->cell_order(state));
   }
 
   // Guarded runs (core/run_guard.hpp), checkpoints and restart.
@@ -204,6 +202,7 @@ struct Simulation {
       for (const auto& p : packages) p->series_values(extra_values);
       for (double v : extra_values) series << fmt::format(",{:.9g}", v);
       series << "\n";
+      guard_energy(K + U + removed_energy);
     };
     auto elapsed = [&] { return wall_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     const bool tty = !control.quiet && isatty(fileno(stderr));
@@ -365,6 +364,8 @@ struct Simulation {
       summary.set("peak_memory_bytes_per_particle", state.size() ? bytes / state.size() : 0.0);
     }
     summary.set("particle_steps_per_s", wall_s > 0 ? state.size() * double(steps) / wall_s : 0.0);
+    summary.set("neighbour_skin", neighbours->skin());
+    summary.set("neighbour_builds", neighbours->builds());  // cell searches (cost; this process only)
     summary.set("dt_min_s", dt_min);
     summary.set("dt_max_s", dt_max);
     summary.set("dt_min_particle", dt_min_particle);
@@ -405,6 +406,19 @@ struct Simulation {
                                        fell, n, double(fell) / n, guard.fallback_share_max,
                                        example < n ? guard.where(state, example) : "?", t, steps));
     }
+  }
+  // guard.energy_change_max: the total energy E (with what removed particles carried) against
+  // the initial E0; the particle named is the one of largest specific energy e + v^2/2.
+  void guard_energy(double E) const {
+    if (!(guard.energy_change_max > 0.0) || !(E0_ > 0.0) || std::abs(E / E0_ - 1.0) <= guard.energy_change_max) return;
+    std::size_t worst = 0;
+    for (std::size_t i = 1; i < state.size(); ++i)
+      if (state.e[i] + 0.5 * state.v[i].squaredNorm() > state.e[worst] + 0.5 * state.v[worst].squaredNorm()) worst = i;
+    throw SimulationError("energy", fmt::format("guard 'energy': total energy {:.6g} J against {:.6g} J at the start ({:+.1f} %, "
+                                                "beyond guard.energy_change_max = {:g}); largest specific energy at {} "
+                                                "at t = {:.6e} s after step {}",
+                                                E, E0_, 100.0 * (E / E0_ - 1.0), guard.energy_change_max,
+                                                state.size() ? guard.where(state, worst) : "no particle", t, steps));
   }
   void guard_particles(const char* when, long step) const {
     const std::size_t i = guard.first_violation(state);

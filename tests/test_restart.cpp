@@ -64,7 +64,8 @@ bool wait_for_file(const fs::path& path, pid_t pid) {
   return false;
 }
 
-// summary.json without what depends on the wall clock, the process (its peak memory) or on the restart itself.
+// summary.json without what depends on the wall clock, the process (its peak memory), the restart
+// itself, or the cost-only keys (threads, neighbour skin and the scene hash that changes with them).
 std::string measured(const fs::path& summary) {
   std::istringstream in(test::read_text(summary));
   std::string out;
@@ -74,7 +75,8 @@ std::string measured(const fs::path& summary) {
     const bool skip = in_split || line.find("wall_time_s") != std::string::npos ||
                       line.find("particle_steps_per_s") != std::string::npos ||
                       line.find("restarted_from_step") != std::string::npos ||
-                      line.find("peak_memory") != std::string::npos || line.find("\"threads\"") != std::string::npos;
+                      line.find("peak_memory") != std::string::npos || line.find("\"threads\"") != std::string::npos ||
+                      line.find("neighbour_") != std::string::npos || line.find("scene_hash") != std::string::npos;
     if (in_split && line.find('}') != std::string::npos) in_split = false;
     if (!skip) out += line + "\n";
   }
@@ -82,13 +84,14 @@ std::string measured(const fs::path& summary) {
 }
 
 // Bit-identical outputs of two runs (series, snapshots, summary, profile).
-void require_identical(const fs::path& a, const fs::path& b) {
+// taylor_bar: the run is a Taylor bar (profile.csv and its plastic-strain measure must exist).
+void require_identical(const fs::path& a, const fs::path& b, bool taylor_bar = true) {
   BOOST_TEST(test::read_text(a / "series.csv") == test::read_text(b / "series.csv"));
   BOOST_TEST(test::read_text(a / "snapshots.xdmf") == test::read_text(b / "snapshots.xdmf"));
-  BOOST_TEST(test::read_text(a / "profile.csv") == test::read_text(b / "profile.csv"));
+  if (taylor_bar) BOOST_TEST(test::read_text(a / "profile.csv") == test::read_text(b / "profile.csv"));
   const std::string ma = measured(a / "summary.json"), mb = measured(b / "summary.json");
   BOOST_TEST(ma == mb);
-  BOOST_TEST(ma.find("\"max_plastic_strain\"") != std::string::npos);
+  if (taylor_bar) BOOST_TEST(ma.find("\"max_plastic_strain\"") != std::string::npos);
   std::size_t files = 0, datasets = 0;
   for (const auto& e : fs::directory_iterator(a / "snapshots")) {
     ++files;
@@ -187,6 +190,41 @@ BOOST_AUTO_TEST_CASE(classic_same_bits_on_one_and_two_threads) { same_bits_for_a
 BOOST_AUTO_TEST_CASE(msph_same_bits_on_one_and_two_threads) {
   same_bits_for_any_thread_count("msph", "--set scheme.method=msph --set scheme.order=2 --set bodies.0.spacing=5.08e-4 "
                                          "--set simulation.end_time=2e-5 --set output.snapshot_interval=4e-6");
+}
+
+// Candidate lists with a skin (core/neighbour_search.hpp) are filtered exactly every
+// evaluation, so they change the cost, never the result: the Taylor bar (a wall, the axis, a
+// particle reorder every 50 steps) with skin 0.3 ends with the same bits as without; and with
+// the skin fewer cell searches ran than evaluations.
+void same_bits_with_a_skin(const std::string& name, const std::string& sets, const std::string& scene = kScene) {
+  const fs::path dir = test::temp_dir("skin_" + name);
+  const bool taylor_bar = scene == kScene;
+  const std::string run = "run " + scene + " " + sets + " --threads 2 --quiet";
+  std::string err;
+  BOOST_REQUIRE_MESSAGE(test::run_msph(run + " --set scheme.neighbour_skin=0 --out " + (dir / "exact").string(), &err) == 0, err);
+  BOOST_REQUIRE_MESSAGE(test::run_msph(run + " --set scheme.neighbour_skin=0.3 --out " + (dir / "skin").string(), &err) == 0, err);
+  require_identical(dir / "exact", dir / "skin", taylor_bar);
+  const std::string a = test::read_text(dir / "exact" / "summary.json"), b = test::read_text(dir / "skin" / "summary.json");
+  BOOST_TEST(test::json_number(a, "neighbour_builds") >= test::json_number(a, "evaluations"));  // + the set-up
+  BOOST_TEST(test::json_number(b, "neighbour_builds") < 0.5 * test::json_number(b, "evaluations"));
+  BOOST_TEST_MESSAGE(name << ": " << test::json_number(b, "neighbour_builds") << " cell searches for "
+                          << test::json_number(b, "evaluations") << " evaluations with the skin");
+}
+
+BOOST_AUTO_TEST_CASE(classic_same_bits_with_a_neighbour_skin) { same_bits_with_a_skin("classic", kClassic); }
+
+// the glass impact: two bodies meeting through the SPH sums or the penalty contact, the axis,
+// steel particles eroded (removed) during the run
+BOOST_AUTO_TEST_CASE(glass_impact_same_bits_with_a_neighbour_skin) {
+  const std::string glass = test::source_path("verification/glass_impact/quick.toml");
+  const std::string sets = "--set simulation.end_time=3e-7 --set output.snapshot_interval=1e-7";
+  same_bits_with_a_skin("glass", sets, glass);
+  same_bits_with_a_skin("glass_penalty", sets + " --set scheme.contact=penalty", glass);
+}
+
+BOOST_AUTO_TEST_CASE(msph_same_bits_with_a_neighbour_skin) {
+  same_bits_with_a_skin("msph", "--set scheme.method=msph --set scheme.order=2 --set bodies.0.spacing=5.08e-4 "
+                                "--set simulation.end_time=2e-5 --set output.snapshot_interval=4e-6");
 }
 
 BOOST_AUTO_TEST_CASE(unusable_checkpoints_are_refused) {

@@ -20,7 +20,12 @@
 //       that far away has been thrown out by an instability; debris of an impact stays well
 //       inside: 3 km/s for 30 us is 9 cm against the 20 cm margin of the 2 cm glass plate);
 //   msph_fallback_share_max = 0.5 (MSPH only): more than half of the particles without their
-//       Taylor correction means the run is no longer the MSPH it claims to be.
+//       Taylor correction means the run is no longer the MSPH it claims to be;
+//   energy_change_max = 0 (off): checked at every series row, |E / E0 - 1| of the total energy
+//       (kinetic + internal + what removed particles carried) must stay within it. Off by
+//       default because driving boundaries (a velocity-driven piston) do work that the balance
+//       does not count; a closed impact scene sets it (the glass scenes: 0.5, where classic SPH
+//       conserves to 0.2 %) so that a run whose energy runs away stops instead of completing.
 // A violation is described in one line: the check, the particle id, its body, its position,
 // the time and the step.
 #include <algorithm>
@@ -43,6 +48,7 @@ struct RunGuard {
   double density_ratio_min = 1e-3, density_ratio_max = 1e2;
   double h_ratio_min = 0.1, h_ratio_max = 10.0;
   double fallback_share_max = 0.5;
+  double energy_change_max = 0.0;  // 0: off
   Vec<Dim> lower = Vec<Dim>::Constant(-std::numeric_limits<double>::infinity());
   Vec<Dim> upper = Vec<Dim>::Constant(std::numeric_limits<double>::infinity());
   // per body: reference density, initial smoothing length, name
@@ -127,6 +133,7 @@ void read_guard_keys(const SceneNode& g, RunGuard<Dim>& guard, const ParticleSta
   if (!(guard.h_ratio_max > guard.h_ratio_min))
     g.fail("smoothing_length_ratio_max", "must exceed smoothing_length_ratio_min");
   guard.fallback_share_max = g.number("msph_fallback_share_max", 0.5, Range::closed(0.0, 1.0));
+  guard.energy_change_max = g.number("energy_change_max", 0.0, Range::non_negative());
   const double factor = g.number("box_factor", 10.0, Range::non_negative());
   Vec<Dim> lo = Vec<Dim>::Constant(1e300), hi = Vec<Dim>::Constant(-1e300);
   for (const auto& x : s.x) {

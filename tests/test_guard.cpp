@@ -156,3 +156,15 @@ BOOST_AUTO_TEST_CASE(msph_fallback_share) {
   BOOST_TEST_INFO("stderr: " << ok.err);
   BOOST_TEST(ok.rc == 0);
 }
+
+BOOST_AUTO_TEST_CASE(energy_running_away) {
+  // the elastic block on the rigid wall is a closed system: at CFL 0.3 its total energy stays
+  // within 2 %; at CFL 1.2 (beyond the leapfrog limit, verification/stability) it does not
+  const Outcome ok = run("energy_ok", kWall, "--set bodies.0.velocity=[-100.0,0.0] --set guard.energy_change_max=0.02");
+  BOOST_TEST_INFO("stderr: " << ok.err);
+  BOOST_TEST(ok.rc == 0);
+  const Outcome o = run("energy", kWall,
+                        "--set bodies.0.velocity=[-100.0,0.0] --set scheme.cfl=1.2 --set guard.energy_change_max=0.02");
+  require_stopped_by(o, "energy");
+  BOOST_TEST(o.err.find("beyond guard.energy_change_max = 0.02") != std::string::npos);
+}

@@ -3,8 +3,11 @@
 // spall), both from the parameter library, at a chosen number of particles. Reports
 // particle-steps per second and the split of wall time between the packages, for 1 and 2
 // threads. Not a test: run by scripts/bench bench_glass_axisymmetric [n ...] [--steps S].
+// --geometry 3d runs the same impact in 3D (a square plate 4 x 4 x 2 mm, the sphere on its
+// centre); --skin S sets scheme.neighbour_skin (default: the code's default).
 //
 // Usage: bench_glass_axisymmetric [n1 n2 ...] [--steps S] [--method classic|msph] [--order k]
+//                                 [--geometry axisymmetric|3d] [--skin S]
 #include <omp.h>
 
 #include <cmath>
@@ -19,20 +22,26 @@
 
 namespace {
 
-// Plate [0, R] x [-H, 0] in (r, z), sphere of radius a above it; spacing dx chosen so that the
-// plate holds about n particles (the sphere adds a few per cent).
-std::string scene_text(double n, const std::string& method, int order) {
+// Plate [0, R] x [-H, 0] in (r, z) (3D: [-R, R]^2 x [-H, 0]), sphere of radius a above it;
+// spacing dx chosen so that the plate holds about n particles (the sphere adds a few per cent).
+std::string scene_text(double n, const std::string& method, int order, bool three_d, const std::string& skin) {
   const double R = 2.0e-3, H = 2.0e-3, a = 0.25e-3;
-  const double dx = std::sqrt(R * H / n);
+  const double dx = three_d ? std::cbrt(4.0 * R * R * H / n) : std::sqrt(R * H / n);
+  const std::string skin_line = skin.empty() ? std::string() : "neighbour_skin = " + skin;
+  const std::string centre = three_d ? fmt::format("[0.0, 0.0, {}]", a + dx) : fmt::format("[0.0, {}]", a + dx);
+  const std::string lower = three_d ? fmt::format("[{}, {}, {}]", -R, -R, -H) : fmt::format("[0.0, {}]", -H);
+  const std::string upper = three_d ? fmt::format("[{}, {}, 0.0]", R, R) : fmt::format("[{}, 0.0]", R);
+  const std::string velocity = three_d ? "[0.0, 0.0, -3000.0]" : "[0.0, -3000.0]";
   return fmt::format(R"(
 [simulation]
-geometry = "axisymmetric"
+geometry = "{}"
 end_time = 1.0
 [scheme]
 method = "{}"
 order = {}
 kernel = "cubic_spline"
 h_over_dx = 1.3
+{}
 [materials.steel]
 preset = "steel_4340"
 [materials.glass]
@@ -41,20 +50,44 @@ preset = "fused_silica_table1"
 name = "sphere"
 material = "steel"
 shape = "sphere"
-center = [0.0, {}]
+center = {}
 radius = {}
 spacing = {}
-velocity = [0.0, -3000.0]
+velocity = {}
 [[bodies]]
 name = "plate"
 material = "glass"
 shape = "box"
-lower = [0.0, {}]
-upper = [{}, 0.0]
+lower = {}
+upper = {}
 spacing = {}
 [output]
 snapshot_interval = 0.0
-)", method, order, a + dx, a, dx, -H, R, dx);
+)", three_d ? "3d" : "axisymmetric", method, order, skin_line, centre, a, dx, velocity, lower, upper, dx);
+}
+
+template <int Dim>
+void bench(const std::string& text, long steps, int threads) {
+  omp_set_num_threads(threads);
+  msph::Scene scene = msph::Scene::from_string(text, "bench");
+  scene.resolve_presets(MSPH_LIBRARY_DIR);
+  auto run = msph::build_run<Dim>(scene);
+  auto& sim = run->sim;
+  sim.control.max_steps = steps;
+  sim.control.quiet = true;
+  const std::string out = "/tmp/msph_bench_glass";
+  sim.run(out);
+  double nb = 0, sch = 0, mat = 0;
+  for (const auto& p : sim.packages) {
+    if (p->name() == "neighbours") nb = p->seconds;
+    else if (p->name() == "materials") mat = p->seconds;
+    else if (p->name() == "classic_sph" || p->name().rfind("msph", 0) == 0) sch = p->seconds;
+  }
+  const double w = sim.wall_s;
+  std::printf("| %zu | %d | %ld | %.2f | %.3e | %.0f | %.0f | %.0f | %.0f |\n", sim.state.size(), threads, sim.steps, w,
+              sim.state.size() * double(sim.steps) / w, 100 * nb / w, 100 * sch / w, 100 * mat / w,
+              100 * (w - nb - sch - mat) / w);
+  std::fflush(stdout);
 }
 
 }  // namespace
@@ -62,41 +95,30 @@ snapshot_interval = 0.0
 int main(int argc, char** argv) {
   std::vector<double> sizes;
   long steps = 20;
-  std::string method = "classic";
+  std::string method = "classic", geometry = "axisymmetric", skin;
   int order = 1;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--steps" && k + 1 < argc) steps = std::atol(argv[++k]);
     else if (a == "--method" && k + 1 < argc) method = argv[++k];
     else if (a == "--order" && k + 1 < argc) order = std::atoi(argv[++k]);
+    else if (a == "--geometry" && k + 1 < argc) geometry = argv[++k];
+    else if (a == "--skin" && k + 1 < argc) skin = argv[++k];
     else sizes.push_back(std::atof(a.c_str()));
   }
+  if (geometry != "axisymmetric" && geometry != "3d") {
+    std::fprintf(stderr, "bench_glass_axisymmetric: --geometry %s: expected axisymmetric or 3d\n", geometry.c_str());
+    return 2;
+  }
+  const bool three_d = geometry == "3d";
   if (sizes.empty()) sizes = {1e4, 1e5};
   std::printf("| particles | threads | steps | wall s | particle-steps/s | neighbours %% | scheme %% | materials %% | other %% |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
-  for (double n : sizes) {
+  for (double n : sizes)
     for (int threads : {1, 2}) {
-      omp_set_num_threads(threads);
-      msph::Scene scene = msph::Scene::from_string(scene_text(n, method, order), "bench");
-      scene.resolve_presets(MSPH_LIBRARY_DIR);
-      auto run = msph::build_run<2>(scene);
-      auto& sim = run->sim;
-      sim.control.max_steps = steps;
-      sim.control.quiet = true;
-      const std::string out = "/tmp/msph_bench_glass";
-      sim.run(out);
-      double nb = 0, sch = 0, mat = 0;
-      for (const auto& p : sim.packages) {
-        if (p->name() == "neighbours") nb = p->seconds;
-        else if (p->name() == "materials") mat = p->seconds;
-        else if (p->name() == "classic_sph" || p->name().rfind("msph", 0) == 0) sch = p->seconds;
-      }
-      const double w = sim.wall_s;
-      std::printf("| %zu | %d | %ld | %.2f | %.3e | %.0f | %.0f | %.0f | %.0f |\n", sim.state.size(), threads, sim.steps, w,
-                  sim.state.size() * double(sim.steps) / w, 100 * nb / w, 100 * sch / w, 100 * mat / w,
-                  100 * (w - nb - sch - mat) / w);
-      std::fflush(stdout);
+      const std::string text = scene_text(n, method, order, three_d, skin);
+      if (three_d) bench<3>(text, steps, threads);
+      else bench<2>(text, steps, threads);
     }
-  }
   return 0;
 }

@@ -75,7 +75,7 @@ class NeighbourSearch final : public Package<Dim> {
 
   void on_reorder(const std::vector<Index>& /*order*/) override { valid_ = false; }
 
-  // Bodies that meet through a contact model  // Bodies that meet through a contact model rather than the SPH sums (scheme.contact =
+  // Bodies that meet through a contact model rather than the SPH sums (scheme.contact =
   // "penalty"): list() then keeps the pairs of one body (and the ghosts of that body), and
   // contact_list() the pairs of particles of different bodies.
   void set_separate_bodies(bool on) { separate_bodies_ = on; }
@@ -145,10 +145,9 @@ class NeighbourSearch final : public Package<Dim> {
         const std::size_t count = xe_.size();
         for (std::size_t j = 0; j < count; ++j) {
           const Index source = j < n_ ? static_cast<Index>(j) : src_[j - n_];
-          const double d = xe_[j][pl.axis] - pl.position;
-          if (std::abs(d) >= reach || (pl.wall && !candidates && s.p[source] < 0.0)) continue;
+          if (std::abs(xe_[j][pl.axis] - pl.position) >= reach || (pl.wall && !candidates && s.p[source] < 0.0)) continue;
           Vec<Dim> g = xe_[j];
-          g[pl.axis] = pl.position - d;
+          mirror(g, pl);
           xe_.push_back(g);
           he_.push_back(s.h[source]);
           src_.push_back(source);
@@ -174,28 +173,33 @@ class NeighbourSearch final : public Package<Dim> {
     return bad == 0;
   }
 
-  // Current positions, smoothing lengths and activity of particles and ghosts: ghosts from their
-  // sources, reflected across their planes in the order they were made (the same operations
-  // as in build()); a ghost across a wall is inactive while its source is in tension.
+  // The position of a ghost across plane pl: x_a -> c - (x_a - c) (build and refresh_ghosts
+  // both use it, so that a refreshed ghost has the bits of a newly made one).
+  static void mirror(Vec<Dim>& x, const MirrorPlane& pl) {
+    const double d = x[pl.axis] - pl.position;
+    x[pl.axis] = pl.position - d;
+  }
+
+  // Current positions, smoothing lengths (into xe_, he_, which build() left at the candidate
+  // search's values) and activity of particles and ghosts: ghosts from their sources, mirrored
+  // across their planes in the order they were made; a ghost across a wall is inactive while
+  // its source is in tension.
   void refresh_ghosts(const ParticleState<Dim>& s) {
     const std::size_t ne = n_ + src_.size();
     xe_.resize(ne);
-    hc_.resize(ne);
+    he_.resize(ne);
     active_.assign(ne, 1);
     std::copy(s.x.begin(), s.x.end(), xe_.begin());
-    std::copy(s.h.begin(), s.h.end(), hc_.begin());
+    std::copy(s.h.begin(), s.h.end(), he_.begin());
     std::uint32_t walls = 0;
     for (std::size_t k = 0; k < planes_.size(); ++k)
       if (planes_[k].wall) walls |= 1u << k;
     for (std::size_t g = 0; g < src_.size(); ++g) {
       Vec<Dim> v = s.x[src_[g]];
       for (std::size_t k = 0; k < planes_.size(); ++k)
-        if (mask_[g] & (1u << k)) {
-          const double d = v[planes_[k].axis] - planes_[k].position;
-          v[planes_[k].axis] = planes_[k].position - d;
-        }
+        if (mask_[g] & (1u << k)) mirror(v, planes_[k]);
       xe_[n_ + g] = v;
-      hc_[n_ + g] = s.h[src_[g]];
+      he_[n_ + g] = s.h[src_[g]];
       if ((mask_[g] & walls) && s.p[src_[g]] < 0.0) active_[n_ + g] = 0;
     }
   }
@@ -213,7 +217,7 @@ class NeighbourSearch final : public Package<Dim> {
     const std::size_t* const co = candidates_.offset.data();
     const Index* const cand = candidates_.index.data();
     const Vec<Dim>* const x = xe_.data();
-    const double* const h = hc_.data();
+    const double* const h = he_.data();
     const std::uint8_t* const active = active_.data();
     list_.index.resize(candidates_.pairs());  // row i writes at w <= k < co[i + 1]: its own range
     list_.offset.resize(n_ + 1);
@@ -281,9 +285,8 @@ class NeighbourSearch final : public Package<Dim> {
   std::size_t builds_ = 0;
   std::vector<Vec<Dim>> x0_;  // positions and h at the last candidate build
   std::vector<double> h0_;
-  std::vector<double> hc_;            // current h of particles and ghosts (skin mode)
   std::vector<std::uint8_t> active_;  // 0: a ghost across a wall of a source in tension
-  std::vector<Vec<Dim>> xe_;
+  std::vector<Vec<Dim>> xe_;  // particles then ghosts: positions and h (skin mode: current, after refresh_ghosts)
   std::vector<double> he_;
   std::vector<Index> src_;
   std::vector<std::uint32_t> mask_;

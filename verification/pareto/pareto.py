@@ -19,8 +19,9 @@ Errors (what "trusted" means for each problem; README.md beside this file says w
 Usage: pareto.py OUT
 """
 import csv
-import math
+import json
 import os
+import re
 import sys
 
 TAYLOR_EXP = {"L": 0.885, "D": 11.1 / 7.62}
@@ -59,8 +60,6 @@ def failure_note(sweep_dir, row):
     path = os.path.join(sweep_dir, row.get("folder", ""), "failure.json")
     if not row.get("folder") or not os.path.exists(path):
         return ""
-    import json
-    import re
     f = json.load(open(path))
     m = re.search(r"at t = ([0-9.e+-]+) s", f.get("reason", ""))
     return "stopped by guard '%s'%s" % (f.get("check", "?"), " at t = %.3g us" % (1e6 * float(m.group(1))) if m else "")

@@ -4,10 +4,11 @@
 // particle-steps per second and the split of wall time between the packages, for 1 and 2
 // threads. Not a test: run by scripts/bench bench_glass_axisymmetric [n ...] [--steps S].
 // --geometry 3d runs the same impact in 3D (a square plate 4 x 4 x 2 mm, the sphere on its
-// centre); --skin S sets scheme.neighbour_skin (default: the code's default).
+// centre); --skin S sets scheme.neighbour_skin (default: the code's default); --threads T runs
+// T threads only (default: 1 and 2).
 //
 // Usage: bench_glass_axisymmetric [n1 n2 ...] [--steps S] [--method classic|msph] [--order k]
-//                                 [--geometry axisymmetric|3d] [--skin S]
+//                                 [--geometry axisymmetric|3d] [--skin S] [--threads T]
 #include <omp.h>
 
 #include <cmath>
@@ -97,6 +98,7 @@ int main(int argc, char** argv) {
   long steps = 20;
   std::string method = "classic", geometry = "axisymmetric", skin;
   int order = 1;
+  std::vector<int> thread_counts = {1, 2};
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--steps" && k + 1 < argc) steps = std::atol(argv[++k]);
@@ -104,6 +106,7 @@ int main(int argc, char** argv) {
     else if (a == "--order" && k + 1 < argc) order = std::atoi(argv[++k]);
     else if (a == "--geometry" && k + 1 < argc) geometry = argv[++k];
     else if (a == "--skin" && k + 1 < argc) skin = argv[++k];
+    else if (a == "--threads" && k + 1 < argc) thread_counts = {std::atoi(argv[++k])};
     else sizes.push_back(std::atof(a.c_str()));
   }
   if (geometry != "axisymmetric" && geometry != "3d") {
@@ -115,7 +118,7 @@ int main(int argc, char** argv) {
   std::printf("| particles | threads | steps | wall s | particle-steps/s | neighbours %% | scheme %% | materials %% | other %% |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (double n : sizes)
-    for (int threads : {1, 2}) {
+    for (int threads : thread_counts) {
       const std::string text = scene_text(n, method, order, three_d, skin);
       if (three_d) bench<3>(text, steps, threads);
       else bench<2>(text, steps, threads);

@@ -19,6 +19,7 @@ struct NeighbourFields {
   // mu and h: all that the summation density needs.
   void extend_masses(const NeighbourSearch<Dim>& nb, const ParticleState<Dim>& s, bool axisymmetric) {
     mu_.resize(s.size());
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < s.size(); ++i)
       mu_[i] = axisymmetric ? s.m[i] / (2.0 * std::numbers::pi * s.x[i][0]) : s.m[i];
     nb.extend(mu_, mu);

@@ -27,7 +27,7 @@
 // fastest particle has moved (kappa/2) s h.
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
+#include <omp.h>
 #include <vector>
 
 #include "core/cell_list.hpp"
@@ -102,7 +102,10 @@ class NeighbourSearch final : public Package<Dim> {
   template <class T, class Reflect>
   void extend(const std::vector<T>& in, std::vector<T>& out, Reflect&& reflect) const {
     out.resize(n_ + src_.size());
-    std::copy(in.begin(), in.begin() + n_, out.begin());
+    const T* const from = in.data();
+    T* const to = out.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n_; ++i) to[i] = from[i];
     for (std::size_t g = 0; g < src_.size(); ++g) {
       T v = in[src_[g]];
       for (std::size_t k = 0; k < planes_.size(); ++k)
@@ -188,9 +191,13 @@ class NeighbourSearch final : public Package<Dim> {
     const std::size_t ne = n_ + src_.size();
     xe_.resize(ne);
     he_.resize(ne);
-    active_.assign(ne, 1);
-    std::copy(s.x.begin(), s.x.end(), xe_.begin());
-    std::copy(s.h.begin(), s.h.end(), he_.begin());
+    active_.resize(ne);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n_; ++i) {
+      xe_[i] = s.x[i];
+      he_[i] = s.h[i];
+      active_[i] = 1;
+    }
     std::uint32_t walls = 0;
     for (std::size_t k = 0; k < planes_.size(); ++k)
       if (planes_[k].wall) walls |= 1u << k;
@@ -200,13 +207,15 @@ class NeighbourSearch final : public Package<Dim> {
         if (mask_[g] & (1u << k)) mirror(v, planes_[k]);
       xe_[n_ + g] = v;
       he_[n_ + g] = s.h[src_[g]];
-      if ((mask_[g] & walls) && s.p[src_[g]] < 0.0) active_[n_ + g] = 0;
+      active_[n_ + g] = !((mask_[g] & walls) && s.p[src_[g]] < 0.0);
     }
   }
 
   // The exact lists from the candidates: |x_i - x_j|^2 < (kappa (h_i + h_j) / 2)^2 with the
-  // operations of the cell list (CellList::sweep), active partners only. One branch-free pass
-  // writes each row in place at its candidate offset; a serial pass closes the gaps.
+  // operations of the cell list (CellList::sweep), active partners only. Two parallel passes
+  // and no serial one but the prefix sum of the counts: the first marks each candidate kept or
+  // not (branch-free) and counts the rows, the second copies the kept candidates to their final
+  // places (see copy_kept).
   void filter() {
     if (domain_.any_periodic()) filter_rows<true>();
     else filter_rows<false>();
@@ -219,33 +228,64 @@ class NeighbourSearch final : public Package<Dim> {
     const Vec<Dim>* const x = xe_.data();
     const double* const h = he_.data();
     const std::uint8_t* const active = active_.data();
-    list_.index.resize(candidates_.pairs());  // row i writes at w <= k < co[i + 1]: its own range
+    keep_.resize(candidates_.pairs());
     list_.offset.resize(n_ + 1);
-    Index* const out = list_.index.data();
-    std::size_t* const count = list_.offset.data() + 1;
+    std::uint8_t* const keep = keep_.data();
+    std::size_t* const offset = list_.offset.data();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n_; ++i) {
       const Vec<Dim> xi = x[i];
       const double hi = h[i];
-      std::size_t w = co[i];
+      std::size_t count = 0;
       for (std::size_t k = co[i]; k < co[i + 1]; ++k) {
         const Index j = cand[k];
         Vec<Dim> d;
         if constexpr (Periodic) d = domain_.separation(xi, x[j]);
         else d = xi - x[j];
         const double r = half_kappa * (hi + h[j]);
-        out[w] = j;
-        w += (d.squaredNorm() < r * r) & (active[j] != 0);
+        const std::uint8_t in = (d.squaredNorm() < r * r) & (active[j] != 0);
+        keep[k] = in;
+        count += in;
       }
-      count[i] = w - co[i];
+      offset[i + 1] = count;
     }
-    list_.offset[0] = 0;
-    for (std::size_t i = 0; i < n_; ++i) {
-      const std::size_t c = count[i];
-      if (list_.offset[i] != co[i] && c) std::memmove(out + list_.offset[i], out + co[i], c * sizeof(Index));
-      list_.offset[i + 1] = list_.offset[i] + c;
+    offset[0] = 0;
+    for (std::size_t i = 0; i < n_; ++i) offset[i + 1] += offset[i];
+    list_.index.resize(offset[n_]);
+    copy_kept();
+  }
+
+  // list_.index[offset[i] ..) = the kept candidates of row i, in order. Each thread takes one
+  // contiguous block of rows [i0, i1) and writes branch-free (out[w] = j; w += keep), which may
+  // also write slot offset[i + 1], one past the row's end: the first slot of the next non-empty
+  // row, which rewrites it later in the same thread, provided that row is in the block
+  // (offset[i + 1] < offset[i1]). Rows without such a successor copy with a branch.
+  void copy_kept() {
+    const std::size_t* const co = candidates_.offset.data();
+    const Index* const cand = candidates_.index.data();
+    const std::uint8_t* const keep = keep_.data();
+    const std::size_t* const offset = list_.offset.data();
+    Index* const out = list_.index.data();
+    const std::size_t n = n_;
+#pragma omp parallel
+    {
+      const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
+      const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+      const std::size_t i0 = n * t / threads, i1 = n * (t + 1) / threads;
+      const std::size_t block_end = offset[i1];
+      for (std::size_t i = i0; i < i1; ++i) {
+        std::size_t w = offset[i];
+        if (offset[i + 1] < block_end) {
+          for (std::size_t k = co[i]; k < co[i + 1]; ++k) {
+            out[w] = cand[k];
+            w += keep[k];
+          }
+        } else {
+          for (std::size_t k = co[i]; k < co[i + 1]; ++k)
+            if (keep[k]) out[w++] = cand[k];
+        }
+      }
     }
-    list_.index.resize(list_.offset[n_]);
   }
 
   void split_by_body(const ParticleState<Dim>& s) {
@@ -286,6 +326,7 @@ class NeighbourSearch final : public Package<Dim> {
   std::vector<Vec<Dim>> x0_;  // positions and h at the last candidate build
   std::vector<double> h0_;
   std::vector<std::uint8_t> active_;  // 0: a ghost across a wall of a source in tension
+  std::vector<std::uint8_t> keep_;    // per candidate: 1 if in the filtered list
   std::vector<Vec<Dim>> xe_;  // particles then ghosts: positions and h (skin mode: current, after refresh_ghosts)
   std::vector<double> he_;
   std::vector<Index> src_;

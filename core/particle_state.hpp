@@ -145,13 +145,14 @@ struct Rates {
   std::vector<double> de;     // de/dt
   std::vector<Mat3> dS;       // dS/dt (objective rate already applied)
 
+  // Sized for n particles and zeroed (thread-parallel; no allocation once sized).
   void resize(std::size_t n, bool with_stress) {
-    dx.assign(n, Vec<Dim>::Zero());
-    dv.assign(n, Vec<Dim>::Zero());
-    drho.assign(n, 0.0);
-    de.assign(n, 0.0);
-    if (with_stress) dS.assign(n, Mat3::Zero());
-    else dS.clear();
+    dx.resize(n);
+    dv.resize(n);
+    drho.resize(n);
+    de.resize(n);
+    dS.resize(with_stress ? n : 0);
+    zero();
   }
   std::vector<FieldSpan> spans() {
     std::vector<FieldSpan> s{span_of(dx), span_of(dv), span_of(drho), span_of(de)};
@@ -159,7 +160,16 @@ struct Rates {
     return s;
   }
   void zero() {
-    for (auto& s : spans()) std::fill(s.data, s.data + s.size, 0.0);
+    const std::size_t n = dx.size();
+    const bool stress = !dS.empty();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      dx[i].setZero();
+      dv[i].setZero();
+      drho[i] = 0.0;
+      de[i] = 0.0;
+      if (stress) dS[i].setZero();
+    }
   }
 };
 

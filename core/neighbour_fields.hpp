@@ -13,7 +13,7 @@ namespace msph {
 
 template <int Dim>
 struct NeighbourFields {
-  std::vector<double> mu, h, rho, cs;  // over particles and ghosts
+  std::vector<double> mu, h, rho, cs, V;  // over particles and ghosts; V = mu / rho, the volume
   std::vector<Vec<Dim>> v;
 
   // mu and h: all that the summation density needs.
@@ -25,11 +25,14 @@ struct NeighbourFields {
     nb.extend(mu_, mu);
     nb.extend(s.h, h);
   }
-  // rho, sound speed and velocity (after the EOS has run).
+  // rho, sound speed, velocity (after the EOS has run) and volume.
   void extend_state(const NeighbourSearch<Dim>& nb, const ParticleState<Dim>& s) {
     nb.extend(s.rho, rho);
     nb.extend(s.cs, cs);
     nb.extend(s.v, v, reflect_vector<Dim>);
+    V.resize(rho.size());
+#pragma omp parallel for schedule(static)
+    for (std::size_t j = 0; j < V.size(); ++j) V[j] = mu[j] / rho[j];
   }
 
  private:

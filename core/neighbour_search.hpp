@@ -93,6 +93,9 @@ class NeighbourSearch final : public Package<Dim> {
   const Vec<Dim>& position(const ParticleState<Dim>& s, std::size_t j) const {
     return j < n_ ? s.x[j] : xe_[j];
   }
+  // The same for every j at once, for the pair loops of the evaluation that follows prepare():
+  // xe_ holds the current positions of particles and ghosts whenever there are ghosts or a skin.
+  const Vec<Dim>* positions(const ParticleState<Dim>& s) const { return xe_.empty() ? s.x.data() : xe_.data(); }
   // Source particle of ghost g (g = j - n) and the planes it is mirrored across (bit k: plane k).
   Index ghost_source(std::size_t g) const { return src_[g]; }
   std::uint32_t ghost_planes(std::size_t g) const { return mask_[g]; }
@@ -134,6 +137,7 @@ class NeighbourSearch final : public Package<Dim> {
       valid_ = true;
     }
     if (planes_.empty() && !candidates) {
+      xe_.clear();  // positions() then reads s.x
       cells_.build(s.x, s.h, kappa_, domain_);
     } else {
       const double hmax = n_ ? *std::max_element(s.h.begin(), s.h.end()) : 0.0;

@@ -51,6 +51,7 @@ class MsphScheme final : public Package<Dim> {
     const bool stress = s.has_stress();
     // per-evaluation fields over particles and ghosts
     sig_.resize(n);
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       Mat<Dim> sig = -s.p[i] * Mat<Dim>::Identity();
       if (stress) sig += s.S[i].template topLeftCorner<Dim, Dim>();
@@ -63,6 +64,8 @@ class MsphScheme final : public Package<Dim> {
     const std::vector<double>& rho_e = f_.rho;
     const std::vector<double>& cs_e = f_.cs;
     const std::vector<Vec<Dim>>& v_e = f_.v;
+    const std::vector<double>& V_e = f_.V;
+    const Vec<Dim>* const X = nb_.positions(s);
     if (traction_free_) free_surface_tractions(s);
     nb_.extend(sig_, sige_, reflect_tensor<Mat<Dim>>);
     FallbackCounts counts;
@@ -76,13 +79,13 @@ class MsphScheme final : public Package<Dim> {
         const Fields fi = pack(v_e[i], sige_[i]);
         System sys;
         sys.reset(h_e[i]);
-        sys.add(Vec<Dim>::Zero(), mu_e[i] / rho_e[i], h_e[i], Fields::Zero());
+        sys.add(Vec<Dim>::Zero(), V_e[i], h_e[i], Fields::Zero());
         Vec<Dim> dv_visc = Vec<Dim>::Zero();
         double de_visc = 0.0;
         for (const Index j : list.row(i)) {
-          const Vec<Dim> dx = dom.separation(s.x[i], nb_.position(s, j));  // x_i - x_j
+          const Vec<Dim> dx = dom.separation(X[i], X[j]);  // x_i - x_j
           const double hij = 0.5 * (h_e[i] + h_e[j]);
-          sys.add(-dx, mu_e[j] / rho_e[j], hij, pack(v_e[j], sige_[j]) - fi);
+          sys.add(-dx, V_e[j], hij, pack(v_e[j], sige_[j]) - fi);
           const Vec<Dim> vij = v_e[i] - v_e[j];
           const double vx = vij.dot(dx);
           if (vx < 0.0) {
@@ -193,13 +196,14 @@ class MsphScheme final : public Package<Dim> {
     std::size_t count = 0;
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : count)
     for (std::size_t i = 0; i < n; ++i) {
-      double w = f_.mu[i] / f_.rho[i] * K::W(0.0, f_.h[i]);
+      const Vec<Dim>* const X = nb_.positions(s);
+      double w = f_.V[i] * K::W(0.0, f_.h[i]);
       Vec<Dim> g = Vec<Dim>::Zero();
       for (const Index j : list.row(i)) {
-        const Vec<Dim> dx = dom.separation(s.x[i], nb_.position(s, j));
+        const Vec<Dim> dx = dom.separation(X[i], X[j]);
         const double rr = dx.norm();
         const double hij = 0.5 * (f_.h[i] + f_.h[j]);
-        const double V = f_.mu[j] / f_.rho[j];
+        const double V = f_.V[j];
         w += V * K::W(rr, hij);
         g += V * K::gradW(dx, rr, hij);
       }

@@ -39,6 +39,7 @@
 // log10(|c| / (|grad f| l)) digits in the gradient; such a caller may pass f_j - c and add c
 // to row 0 of D afterwards (exact: the column of the constant monomial is sum V psi).
 #include <cmath>
+#include <utility>
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -231,28 +232,39 @@ class TaylorSystem {
       inv(0, 0) = 1.0 / m(0, 0);
       return m(0, 0) == 0.0 ? 0.0 : std::abs(m(0, 0));  // as before: |K~_11| for a 1x1 level
     } else {
-      Eigen::Matrix<double, M, M> a = m;
-      inv.setIdentity();
+      // Plain loops over row-major copies (Eigen's row-block expressions were not inlined:
+      // measured, 5 % of an MSPH-2 run in their out-of-line calls). Columns < k of a are zero in
+      // row k at step k, so its row operations start at column k (the same bits as full rows:
+      // they would subtract f * 0).
+      double a[M][M], b[M][M];
+      for (int r = 0; r < M; ++r)
+        for (int c = 0; c < M; ++c) {
+          a[r][c] = m(r, c);
+          b[r][c] = r == c ? 1.0 : 0.0;
+        }
       for (int k = 0; k < M; ++k) {
         int p = k;
         for (int r = k + 1; r < M; ++r)
-          if (std::abs(a(r, k)) > std::abs(a(p, k))) p = r;
-        if (!(a(p, k) != 0.0)) return std::abs(a(p, k)) == 0.0 ? 0.0 : std::nan("");
-        if (p != k) {
-          a.row(p).swap(a.row(k));
-          inv.row(p).swap(inv.row(k));
-        }
-        const double d = 1.0 / a(k, k);
-        a.row(k) *= d;
-        inv.row(k) *= d;
+          if (std::abs(a[r][k]) > std::abs(a[p][k])) p = r;
+        if (!(a[p][k] != 0.0)) return std::abs(a[p][k]) == 0.0 ? 0.0 : std::nan("");
+        if (p != k)
+          for (int c = 0; c < M; ++c) {
+            std::swap(a[p][c], a[k][c]);
+            std::swap(b[p][c], b[k][c]);
+          }
+        const double d = 1.0 / a[k][k];
+        for (int c = k; c < M; ++c) a[k][c] *= d;
+        for (int c = 0; c < M; ++c) b[k][c] *= d;
         for (int r = 0; r < M; ++r) {
           if (r == k) continue;
-          const double f = a(r, k);
+          const double f = a[r][k];
           if (f == 0.0) continue;
-          a.row(r) -= f * a.row(k);
-          inv.row(r) -= f * inv.row(k);
+          for (int c = k; c < M; ++c) a[r][c] -= f * a[k][c];
+          for (int c = 0; c < M; ++c) b[r][c] -= f * b[k][c];
         }
       }
+      for (int r = 0; r < M; ++r)
+        for (int c = 0; c < M; ++c) inv(r, c) = b[r][c];
       const double n = m.cwiseAbs().colwise().sum().maxCoeff();
       const double ni = inv.cwiseAbs().colwise().sum().maxCoeff();
       return 1.0 / (n * ni);

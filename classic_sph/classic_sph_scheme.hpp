@@ -119,12 +119,14 @@ class ClassicSphScheme final : public Package<Dim> {
         const double pij =
             opt_.viscosity.pi(vij.dot(dx), r2, hij, 0.5 * (cs[i] + cs[j]), 0.5 * (rho[i] + rho[j]));
         Mat<Dim> A = sige_[i] + sige_[j];
-        A.diagonal().array() -= pij;
         if (art) {
           const double f = K::W(rr, hij) / K::W(hij / opt_.h_over_dx, hij);
           A += opt_.artificial_stress.pair_factor(f) * (Re_[i] + Re_[j]);
         }
-        Vec<Dim> AgW = A * gW;
+        // (A - Pi_ij I) grad W, with the viscosity applied to the vector: writing Pi_ij into the
+        // diagonal of A in memory and reading A back by columns stalled store forwarding
+        // (measured with perf: a quarter of this loop's time at that one load).
+        Vec<Dim> AgW = A * gW - pij * gW;
         if (opt_.axisymmetric) {
           const double rj = std::abs(nb_.position(s, j)[0]);
           AgW *= 0.5 * (ri + rj) / ri;

@@ -5,12 +5,13 @@
 // threads. Not a test: run by scripts/bench bench_glass_axisymmetric [n ...] [--steps S].
 // --geometry 3d runs the same impact in 3D (a square plate 4 x 4 x 2 mm, the sphere on its
 // centre); --skin S sets scheme.neighbour_skin (default: the code's default); --threads T runs
-// T threads only (default: 1 and 2).
+// T threads only (default: 1 and 2); --repeat R prints the fastest of R runs of each case.
 //
 // Usage: bench_glass_axisymmetric [n1 n2 ...] [--steps S] [--method classic|msph] [--order k]
-//                                 [--geometry axisymmetric|3d] [--skin S] [--threads T]
+//                                 [--geometry axisymmetric|3d] [--skin S] [--threads T] [--repeat R]
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -67,27 +68,36 @@ snapshot_interval = 0.0
 )", three_d ? "3d" : "axisymmetric", method, order, skin_line, centre, a, dx, velocity, lower, upper, dx);
 }
 
+// One run of `steps` steps; the fastest of `repeat` runs is printed (this machine's speed
+// varies by 10-30 % from minute to minute, so the best of several is the reproducible figure).
 template <int Dim>
-void bench(const std::string& text, long steps, int threads) {
+void bench(const std::string& text, long steps, int threads, int repeat) {
   omp_set_num_threads(threads);
-  msph::Scene scene = msph::Scene::from_string(text, "bench");
-  scene.resolve_presets(MSPH_LIBRARY_DIR);
-  auto run = msph::build_run<Dim>(scene);
-  auto& sim = run->sim;
-  sim.control.max_steps = steps;
-  sim.control.quiet = true;
-  const std::string out = "/tmp/msph_bench_glass";
-  sim.run(out);
-  double nb = 0, sch = 0, mat = 0;
-  for (const auto& p : sim.packages) {
-    if (p->name() == "neighbours") nb = p->seconds;
-    else if (p->name() == "materials") mat = p->seconds;
-    else if (p->name() == "classic_sph" || p->name().rfind("msph", 0) == 0) sch = p->seconds;
+  double best = 1e300, nb = 0, sch = 0, mat = 0;
+  std::size_t n = 0;
+  long done = 0;
+  for (int k = 0; k < repeat; ++k) {
+    msph::Scene scene = msph::Scene::from_string(text, "bench");
+    scene.resolve_presets(MSPH_LIBRARY_DIR);
+    auto run = msph::build_run<Dim>(scene);
+    auto& sim = run->sim;
+    sim.control.max_steps = steps;
+    sim.control.quiet = true;
+    const std::string out = "/tmp/msph_bench_glass";
+    sim.run(out);
+    if (sim.wall_s >= best) continue;
+    best = sim.wall_s;
+    n = sim.state.size();
+    done = sim.steps;
+    for (const auto& p : sim.packages) {
+      if (p->name() == "neighbours") nb = p->seconds;
+      else if (p->name() == "materials") mat = p->seconds;
+      else if (p->name() == "classic_sph" || p->name().rfind("msph", 0) == 0) sch = p->seconds;
+    }
   }
-  const double w = sim.wall_s;
-  std::printf("| %zu | %d | %ld | %.2f | %.3e | %.0f | %.0f | %.0f | %.0f |\n", sim.state.size(), threads, sim.steps, w,
-              sim.state.size() * double(sim.steps) / w, 100 * nb / w, 100 * sch / w, 100 * mat / w,
-              100 * (w - nb - sch - mat) / w);
+  const double w = best;
+  std::printf("| %zu | %d | %ld | %.2f | %.3e | %.0f | %.0f | %.0f | %.0f |\n", n, threads, done, w,
+              n * double(done) / w, 100 * nb / w, 100 * sch / w, 100 * mat / w, 100 * (w - nb - sch - mat) / w);
   std::fflush(stdout);
 }
 
@@ -97,7 +107,7 @@ int main(int argc, char** argv) {
   std::vector<double> sizes;
   long steps = 20;
   std::string method = "classic", geometry = "axisymmetric", skin;
-  int order = 1;
+  int order = 1, repeat = 1;
   std::vector<int> thread_counts = {1, 2};
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
@@ -107,6 +117,7 @@ int main(int argc, char** argv) {
     else if (a == "--geometry" && k + 1 < argc) geometry = argv[++k];
     else if (a == "--skin" && k + 1 < argc) skin = argv[++k];
     else if (a == "--threads" && k + 1 < argc) thread_counts = {std::atoi(argv[++k])};
+    else if (a == "--repeat" && k + 1 < argc) repeat = std::max(1, std::atoi(argv[++k]));
     else sizes.push_back(std::atof(a.c_str()));
   }
   if (geometry != "axisymmetric" && geometry != "3d") {
@@ -120,8 +131,8 @@ int main(int argc, char** argv) {
   for (double n : sizes)
     for (int threads : thread_counts) {
       const std::string text = scene_text(n, method, order, three_d, skin);
-      if (three_d) bench<3>(text, steps, threads);
-      else bench<2>(text, steps, threads);
+      if (three_d) bench<3>(text, steps, threads, repeat);
+      else bench<2>(text, steps, threads, repeat);
     }
   return 0;
 }

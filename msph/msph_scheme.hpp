@@ -68,6 +68,10 @@ class MsphScheme final : public Package<Dim> {
     const Vec<Dim>* const X = nb_.positions(s);
     if (traction_free_) free_surface_tractions(s);
     nb_.extend(sig_, sige_, reflect_tensor<Mat<Dim>>);
+    // the fields of every particle and ghost packed once (each is read by all its neighbours)
+    fe_.resize(sige_.size());
+#pragma omp parallel for schedule(static)
+    for (std::size_t j = 0; j < fe_.size(); ++j) fe_[j] = pack(v_e[j], sige_[j]);
     FallbackCounts counts;
     std::size_t fell = 0, fell_example = n;  // fell below the level asked for (guarded runs)
 #pragma omp parallel
@@ -76,7 +80,7 @@ class MsphScheme final : public Package<Dim> {
       std::size_t local_fell = 0, local_example = n;
 #pragma omp for schedule(dynamic, 256)
       for (std::size_t i = 0; i < n; ++i) {
-        const Fields fi = pack(v_e[i], sige_[i]);
+        const Fields fi = fe_[i];
         System sys;
         sys.reset(h_e[i]);
         sys.add(Vec<Dim>::Zero(), V_e[i], h_e[i], Fields::Zero());
@@ -85,7 +89,7 @@ class MsphScheme final : public Package<Dim> {
         for (const Index j : list.row(i)) {
           const Vec<Dim> dx = dom.separation(X[i], X[j]);  // x_i - x_j
           const double hij = 0.5 * (h_e[i] + h_e[j]);
-          sys.add(-dx, V_e[j], hij, pack(v_e[j], sige_[j]) - fi);
+          sys.add(-dx, V_e[j], hij, fe_[j] - fi);
           const Vec<Dim> vij = v_e[i] - v_e[j];
           const double vx = vij.dot(dx);
           if (vx < 0.0) {
@@ -230,6 +234,7 @@ class MsphScheme final : public Package<Dim> {
   ClassicSphOptions opt_;
   NeighbourFields<Dim> f_;
   std::vector<Mat<Dim>> sig_, sige_;
+  std::vector<Fields> fe_;  // pack(v, sigma) over particles and ghosts
   FallbackCounts last_counts_;
   std::size_t fell_ = 0, fell_example_ = 0;
   bool traction_free_ = true;

@@ -27,12 +27,15 @@ class Strength {
   // Whether flow_stress reads pt.temperature (then the material tracks temperature).
   virtual bool needs_temperature() const { return false; }
 
-  // dS/dt from the velocity gradient (3x3) and the current deviator.
+  // dS/dt from the velocity gradient (3x3) and the current (symmetric) deviator. With S
+  // symmetric and W antisymmetric, S W = -(W S)^T, so W S - S W = W S + (W S)^T: one product,
+  // and the rate is exactly symmetric.
   Mat3 deviatoric_rate(const Mat3& L, const Mat3& S) const {
     const Mat3 D = 0.5 * (L + L.transpose());
     const Mat3 W = 0.5 * (L - L.transpose());
     const Mat3 Ddev = D - (D.trace() / 3.0) * Mat3::Identity();
-    return 2.0 * shear_modulus() * Ddev + W * S - S * W;
+    const Mat3 WS = W * S;
+    return 2.0 * shear_modulus() * Ddev + WS + WS.transpose();
   }
 };
 

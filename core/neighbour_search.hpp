@@ -27,7 +27,6 @@
 // fastest particle has moved (kappa/2) s h.
 #include <algorithm>
 #include <cstdint>
-#include <omp.h>
 #include <vector>
 
 #include "core/cell_list.hpp"
@@ -236,7 +235,7 @@ class NeighbourSearch final : public Package<Dim> {
     list_.offset.resize(n_ + 1);
     std::uint8_t* const keep = keep_.data();
     std::size_t* const offset = list_.offset.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1024)
     for (std::size_t i = 0; i < n_; ++i) {
       const Vec<Dim> xi = x[i];
       const double hi = h[i];
@@ -259,27 +258,28 @@ class NeighbourSearch final : public Package<Dim> {
     copy_kept();
   }
 
-  // list_.index[offset[i] ..) = the kept candidates of row i, in order. Each thread takes one
-  // contiguous block of rows [i0, i1) and writes branch-free (out[w] = j; w += keep), which may
-  // also write slot offset[i + 1], one past the row's end: the first slot of the next non-empty
-  // row, which rewrites it later in the same thread, provided that row is in the block
-  // (offset[i + 1] < offset[i1]). Rows without such a successor copy with a branch.
+  // list_.index[offset[i] ..) = the kept candidates of row i, in order, by chunks of rows
+  // [i0, i1) taken dynamically by the threads (this machine's two cores differ in speed by up to
+  // 10 %: static blocks left one waiting). Within a chunk each row is written branch-free
+  // (out[w] = j; w += keep), which may also write slot offset[i + 1], one past the row's end: the
+  // first slot of the next non-empty row, which rewrites it later in the same thread, provided
+  // that row is in the chunk (offset[i + 1] < offset[i1]). Rows without such a successor copy
+  // with a branch.
   void copy_kept() {
     const std::size_t* const co = candidates_.offset.data();
     const Index* const cand = candidates_.index.data();
     const std::uint8_t* const keep = keep_.data();
     const std::size_t* const offset = list_.offset.data();
     Index* const out = list_.index.data();
-    const std::size_t n = n_;
-#pragma omp parallel
-    {
-      const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
-      const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-      const std::size_t i0 = n * t / threads, i1 = n * (t + 1) / threads;
-      const std::size_t block_end = offset[i1];
+    constexpr std::size_t chunk = 1024;
+    const std::size_t chunks = (n_ + chunk - 1) / chunk;
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::size_t c = 0; c < chunks; ++c) {
+      const std::size_t i0 = c * chunk, i1 = std::min(n_, i0 + chunk);
+      const std::size_t chunk_end = offset[i1];
       for (std::size_t i = i0; i < i1; ++i) {
         std::size_t w = offset[i];
-        if (offset[i + 1] < block_end) {
+        if (offset[i + 1] < chunk_end) {
           for (std::size_t k = co[i]; k < co[i + 1]; ++k) {
             out[w] = cand[k];
             w += keep[k];

@@ -5,7 +5,9 @@
 // threads. Not a test: run by scripts/bench bench_glass_axisymmetric [n ...] [--steps S].
 // --geometry 3d runs the same impact in 3D (a square plate 4 x 4 x 2 mm, the sphere on its
 // centre); --skin S sets scheme.neighbour_skin (default: the code's default); --threads T runs
-// T threads only (default: 1 and 2); --repeat R prints the fastest of R runs of each case.
+// T threads only (default: 1 and 2); --repeat R prints the fastest of R runs of
+// each case, the runs of the thread counts interleaved (this machine's speed drifts by 10-30 %
+// from minute to minute).
 //
 // Usage: bench_glass_axisymmetric [n1 n2 ...] [--steps S] [--method classic|msph] [--order k]
 //                                 [--geometry axisymmetric|3d] [--skin S] [--threads T] [--repeat R]
@@ -68,36 +70,40 @@ snapshot_interval = 0.0
 )", three_d ? "3d" : "axisymmetric", method, order, skin_line, centre, a, dx, velocity, lower, upper, dx);
 }
 
-// One run of `steps` steps; the fastest of `repeat` runs is printed (this machine's speed
-// varies by 10-30 % from minute to minute, so the best of several is the reproducible figure).
-template <int Dim>
-void bench(const std::string& text, long steps, int threads, int repeat) {
-  omp_set_num_threads(threads);
-  double best = 1e300, nb = 0, sch = 0, mat = 0;
+// The result of the fastest run of one case.
+struct Best {
+  double wall = 1e300, nb = 0, sch = 0, mat = 0;
   std::size_t n = 0;
-  long done = 0;
-  for (int k = 0; k < repeat; ++k) {
-    msph::Scene scene = msph::Scene::from_string(text, "bench");
-    scene.resolve_presets(MSPH_LIBRARY_DIR);
-    auto run = msph::build_run<Dim>(scene);
-    auto& sim = run->sim;
-    sim.control.max_steps = steps;
-    sim.control.quiet = true;
-    const std::string out = "/tmp/msph_bench_glass";
-    sim.run(out);
-    if (sim.wall_s >= best) continue;
-    best = sim.wall_s;
-    n = sim.state.size();
-    done = sim.steps;
-    for (const auto& p : sim.packages) {
-      if (p->name() == "neighbours") nb = p->seconds;
-      else if (p->name() == "materials") mat = p->seconds;
-      else if (p->name() == "classic_sph" || p->name().rfind("msph", 0) == 0) sch = p->seconds;
-    }
+  long steps = 0;
+};
+
+// One run of `steps` steps on `threads` threads, kept in best if it is the fastest so far.
+template <int Dim>
+void bench(const std::string& text, long steps, int threads, Best& best) {
+  omp_set_num_threads(threads);
+  msph::Scene scene = msph::Scene::from_string(text, "bench");
+  scene.resolve_presets(MSPH_LIBRARY_DIR);
+  auto run = msph::build_run<Dim>(scene);
+  auto& sim = run->sim;
+  sim.control.max_steps = steps;
+  sim.control.quiet = true;
+  sim.run("/tmp/msph_bench_glass");
+  if (sim.wall_s >= best.wall) return;
+  best.wall = sim.wall_s;
+  best.n = sim.state.size();
+  best.steps = sim.steps;
+  for (const auto& p : sim.packages) {
+    if (p->name() == "neighbours") best.nb = p->seconds;
+    else if (p->name() == "materials") best.mat = p->seconds;
+    else if (p->name() == "classic_sph" || p->name().rfind("msph", 0) == 0) best.sch = p->seconds;
   }
-  const double w = best;
-  std::printf("| %zu | %d | %ld | %.2f | %.3e | %.0f | %.0f | %.0f | %.0f |\n", n, threads, done, w,
-              n * double(done) / w, 100 * nb / w, 100 * sch / w, 100 * mat / w, 100 * (w - nb - sch - mat) / w);
+}
+
+void print(const Best& b, int threads) {
+  const double w = b.wall;
+  std::printf("| %zu | %d | %ld | %.2f | %.3e | %.0f | %.0f | %.0f | %.0f |\n", b.n, threads, b.steps, w,
+              b.n * double(b.steps) / w, 100 * b.nb / w, 100 * b.sch / w, 100 * b.mat / w,
+              100 * (w - b.nb - b.sch - b.mat) / w);
   std::fflush(stdout);
 }
 
@@ -128,11 +134,17 @@ int main(int argc, char** argv) {
   if (sizes.empty()) sizes = {1e4, 1e5};
   std::printf("| particles | threads | steps | wall s | particle-steps/s | neighbours %% | scheme %% | materials %% | other %% |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
-  for (double n : sizes)
-    for (int threads : thread_counts) {
-      const std::string text = scene_text(n, method, order, three_d, skin);
-      if (three_d) bench<3>(text, steps, threads, repeat);
-      else bench<2>(text, steps, threads, repeat);
-    }
+  // Repeats interleave the thread counts (1, 2, 1, 2, ...) so that each sees the same drift of
+  // this machine's speed; the fastest run of each is printed.
+  for (double n : sizes) {
+    const std::string text = scene_text(n, method, order, three_d, skin);
+    std::vector<Best> best(thread_counts.size());
+    for (int k = 0; k < repeat; ++k)
+      for (std::size_t t = 0; t < thread_counts.size(); ++t) {
+        if (three_d) bench<3>(text, steps, thread_counts[t], best[t]);
+        else bench<2>(text, steps, thread_counts[t], best[t]);
+      }
+    for (std::size_t t = 0; t < thread_counts.size(); ++t) print(best[t], thread_counts[t]);
+  }
   return 0;
 }

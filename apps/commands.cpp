@@ -135,10 +135,9 @@ int run_command(const std::string& file, const RunOptions& opt) {
       sim.control.max_steps = opt.max_steps;
       sim.control.quiet = opt.quiet;
       sim.metadata.set("threads", omp_get_max_threads());
-      if (restart && checkpoint.integer("meta.threads") != omp_get_max_threads() && !opt.quiet)
-        std::cerr << fmt::format("msph: the checkpoint was written with {} threads, this run has {}: the continued run "
-                                 "is not bit-identical to an uninterrupted one\n",
-                                 checkpoint.integer("meta.threads"), omp_get_max_threads());
+      // A restart may use another thread count: every step gives the same bits on any number of
+      // threads (bench/README.md, "Thread-count independence"; test_restart), so the continued
+      // run is bit-identical to an uninterrupted one either way.
       install_stop_handlers();
       try {
         sim.run(out, restart ? &checkpoint : nullptr);

@@ -235,7 +235,7 @@ class NeighbourSearch final : public Package<Dim> {
     list_.offset.resize(n_ + 1);
     std::uint8_t* const keep = keep_.data();
     std::size_t* const offset = list_.offset.data();
-#pragma omp parallel for schedule(dynamic, 1024)
+#pragma omp parallel for schedule(dynamic, filter_chunk)
     for (std::size_t i = 0; i < n_; ++i) {
       const Vec<Dim> xi = x[i];
       const double hi = h[i];
@@ -259,8 +259,8 @@ class NeighbourSearch final : public Package<Dim> {
   }
 
   // list_.index[offset[i] ..) = the kept candidates of row i, in order, by chunks of rows
-  // [i0, i1) taken dynamically by the threads (this machine's two cores differ in speed by up to
-  // 10 %: static blocks left one waiting). Within a chunk each row is written branch-free
+  // [i0, i1) taken dynamically by the threads (cores of unequal speed: on the 2-core development
+  // machine, whose cores differ by about 8 %, static blocks left one waiting). Within a chunk each row is written branch-free
   // (out[w] = j; w += keep), which may also write slot offset[i + 1], one past the row's end: the
   // first slot of the next non-empty row, which rewrites it later in the same thread, provided
   // that row is in the chunk (offset[i + 1] < offset[i1]). Rows without such a successor copy
@@ -271,11 +271,10 @@ class NeighbourSearch final : public Package<Dim> {
     const std::uint8_t* const keep = keep_.data();
     const std::size_t* const offset = list_.offset.data();
     Index* const out = list_.index.data();
-    constexpr std::size_t chunk = 1024;
-    const std::size_t chunks = (n_ + chunk - 1) / chunk;
+    const std::size_t chunks = (n_ + filter_chunk - 1) / filter_chunk;
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::size_t c = 0; c < chunks; ++c) {
-      const std::size_t i0 = c * chunk, i1 = std::min(n_, i0 + chunk);
+      const std::size_t i0 = c * filter_chunk, i1 = std::min(n_, i0 + filter_chunk);
       const std::size_t chunk_end = offset[i1];
       for (std::size_t i = i0; i < i1; ++i) {
         std::size_t w = offset[i];
@@ -331,6 +330,7 @@ class NeighbourSearch final : public Package<Dim> {
   std::vector<double> h0_;
   std::vector<std::uint8_t> active_;  // 0: a ghost across a wall of a source in tension
   std::vector<std::uint8_t> keep_;    // per candidate: 1 if in the filtered list
+  static constexpr std::size_t filter_chunk = 1024;  // rows per dynamically scheduled chunk of the filter
   std::vector<Vec<Dim>> xe_;  // particles then ghosts: positions and h (skin mode: current, after refresh_ghosts)
   std::vector<double> he_;
   std::vector<Index> src_;

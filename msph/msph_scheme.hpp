@@ -198,9 +198,9 @@ class MsphScheme final : public Package<Dim> {
     surface_ = 0;
     surface_flag_.assign(n, 0);
     std::size_t count = 0;
+    const Vec<Dim>* const X = nb_.positions(s);
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : count)
     for (std::size_t i = 0; i < n; ++i) {
-      const Vec<Dim>* const X = nb_.positions(s);
       double w = f_.V[i] * K::W(0.0, f_.h[i]);
       Vec<Dim> g = Vec<Dim>::Zero();
       for (const Index j : list.row(i)) {

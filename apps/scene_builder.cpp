@@ -107,6 +107,9 @@ std::unique_ptr<Run<Dim>> build_run(Scene& scene, const BuildLimits& limits) {
                     : DensityUpdate::continuity;
   opt.gradient_correction = sch.boolean("gradient_correction", false);
   opt.h_over_dx = h_over_dx;
+  const std::string msph_form = sch.choice("msph_form", "strong", {"strong", "conservative"});
+  opt.msph_form = msph_form == "conservative" ? MsphForm::conservative : MsphForm::strong;
+  if (run->method != "msph" && opt.msph_form != MsphForm::strong) sch.fail("msph_form", "applies to method = \"msph\" only");
   if (run->method == "msph") {
     if (opt.gradient_correction) sch.fail("gradient_correction", "applies to method = \"classic\" only (MSPH corrects by its Taylor system)");  // classic-only devices: refuse rather than ignore
     if (opt.artificial_stress.enabled) sch.fail("artificial_stress", "applies to method = \"classic\" only");

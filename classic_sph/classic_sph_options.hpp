@@ -7,6 +7,11 @@ namespace msph {
 
 enum class DensityUpdate { continuity, summation };
 
+// The MSPH momentum equation (msph/msph_scheme.hpp): strong (Zhang & Batra's corrected divergence
+// of the stress) or conservative (the transpose of the corrected velocity gradient, so that the
+// stress power booked in the energy equation is exactly the work of the forces).
+enum class MsphForm { strong, conservative };
+
 struct ClassicSphOptions {
   MonaghanViscosity viscosity;
   ArtificialStress artificial_stress;
@@ -19,6 +24,7 @@ struct ClassicSphOptions {
   bool gradient_correction = false;
   double h_over_dx = 1.3;            // for the artificial-stress reference spacing dp = h / h_over_dx
   bool axisymmetric = false;         // 2D (r, z) with hoop terms; r = x[0], z = x[1]
+  MsphForm msph_form = MsphForm::strong;  // scheme.msph_form (method = "msph" only)
 };
 
 }  // namespace msph

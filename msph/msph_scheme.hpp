@@ -18,8 +18,32 @@
 // Ill-conditioned systems fall back order 2 -> order 1 -> normalised SPH -> SPH gradient; the
 // levels used are counted per evaluation and written to series.csv. Free-surface particles
 // (see free_surface_tractions) start the chain at order 1.
+//
+// Conservative form (scheme.msph_form = "conservative"; written for msph, the construction of
+// Bonet & Lok 1999, Comput. Methods Appl. Mech. Engrg. 180:97, applied to the MSPH operator).
+// The strong form has no discrete work balance: where the stress jumps by tens of GPa (a shock,
+// the contact of two bodies) the corrected divergence and sigma : D do not book the same work,
+// and the glass impact gains 62 % of its energy in 0.5 us. The MSPH gradient at particle i is
+// linear in its neighbours' values, grad f_i = sum_j w_ij (f_j - f_i) (taylor_system.hpp,
+// GradientOperator), so the stress power of the whole body,
+//   P = sum_i V_i sigma_i : L_i = sum_i V_i sum_j (v_j - v_i) . sigma_i w_ij,
+// (V_i the particle's volume, the ring volume 2 pi r_i A_i in the axisymmetric mode, with the
+// hoop term V_i sigma_tt,i v_r,i / r_i) fixes the forces that do exactly that work,
+// m_i dv_i/dt = -dP/dv_i:
+//   dv_i/dt = sum_j [ sigma_i w_ij / rho_i - (V_j / m_i) sigma_j w_ji ]     [- sigma_tt e_r / (rho r)]
+// j over the neighbours of i, w_ji the weight of j's own operator on i (a ghost's operator is
+// its source's seen through the mirror). The pair forces are opposite (m_i times the bracket is
+// antisymmetric in i, j), so linear momentum (z momentum in the axisymmetric mode) and the total
+// energy are conserved exactly by the semi-discrete equations, as in the classic scheme; the
+// price is consistency of the force: it is the adjoint of a first- or second-order gradient, not
+// itself a consistent divergence at irregular particles, and at a free surface it carries the
+// traction-free condition weakly (no surface projection; the surface order rule is not
+// applied). The velocity gradient, continuity and energy equations are those of the strong form.
+// The viscosity's pair terms take the classic scheme's ring weight (r_i + |r_j|) / (2 r_i) in
+// the axisymmetric mode, so that they conserve as well. Cost: a second pass over the pairs.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "classic_sph/classic_sph_options.hpp"
@@ -66,7 +90,9 @@ class MsphScheme final : public Package<Dim> {
     const std::vector<Vec<Dim>>& v_e = f_.v;
     const std::vector<double>& V_e = f_.V;
     const Vec<Dim>* const X = nb_.positions(s);
-    if (traction_free_) free_surface_tractions(s);
+    const bool conservative = opt_.msph_form == MsphForm::conservative;
+    if (traction_free_ && !conservative) free_surface_tractions(s);
+    if (conservative) G_.resize(n);
     nb_.extend(sig_, sige_, reflect_tensor<Mat<Dim>>);
     // the fields of every particle and ghost packed once (each is read by all its neighbours)
     fe_.resize(sige_.size());
@@ -81,6 +107,8 @@ class MsphScheme final : public Package<Dim> {
 #pragma omp for schedule(dynamic, 256)
       for (std::size_t i = 0; i < n; ++i) {
         const Fields fi = fe_[i];
+        const bool ring_weight = conservative && opt_.axisymmetric;  // see the header
+        const double ri = std::max(X[i][0], 1e-3 * h_e[i]);
         System sys;
         sys.reset(h_e[i]);
         sys.add(Vec<Dim>::Zero(), V_e[i], h_e[i], Fields::Zero());
@@ -96,23 +124,25 @@ class MsphScheme final : public Package<Dim> {
             const double r2 = dx.squaredNorm();
             const double pij = opt_.viscosity.pi(vx, r2, hij, 0.5 * (cs_e[i] + cs_e[j]), 0.5 * (rho_e[i] + rho_e[j]));
             const Vec<Dim> gW = K::gradW(dx, std::sqrt(r2), hij);
-            dv_visc -= mu_e[j] * pij * gW;
-            de_visc += 0.5 * mu_e[j] * pij * vij.dot(gW);
+            const double mw = ring_weight ? mu_e[j] * (ri + std::abs(X[j][0])) / (2.0 * ri) : mu_e[j];
+            dv_visc -= mw * pij * gW;
+            de_visc += 0.5 * mw * pij * vij.dot(gW);
           }
         }
+        typename System::GradientOperator* const Gi = conservative ? &G_[i] : nullptr;
         typename System::Result D;
         if (Order == 2 && !surface_flag_.empty() && surface_flag_[i]) {
           // free-surface particles: order 1 (the one-sided order-2 system is accurate only
           // near its condition limit there and destabilises the strong form); lower levels as usual
-          if (sys.solve_at(CorrectionLevel::order1, Fields::Zero(), D, default_rcond_min)) {
+          if (sys.solve_at(CorrectionLevel::order1, Fields::Zero(), D, default_rcond_min, Gi)) {
             local.add(CorrectionLevel::order1);
           } else {
-            local.add(sys.solve(Fields::Zero(), D));
+            local.add(sys.solve(Fields::Zero(), D, default_rcond_min, Gi));
             ++local_fell;
             local_example = std::min(local_example, i);
           }
         } else {
-          const CorrectionLevel got = sys.solve(Fields::Zero(), D);
+          const CorrectionLevel got = sys.solve(Fields::Zero(), D, default_rcond_min, Gi);
           local.add(got);
           if (got != (Order == 2 ? CorrectionLevel::order2 : CorrectionLevel::order1)) {
             ++local_fell;
@@ -123,9 +153,10 @@ class MsphScheme final : public Package<Dim> {
         Mat<Dim> L;
         for (int a = 0; a < Dim; ++a)
           for (int b = 0; b < Dim; ++b) L(a, b) = D(1 + b, a);
-        Vec<Dim> div = Vec<Dim>::Zero();
-        for (int a = 0; a < Dim; ++a)
-          for (int b = 0; b < Dim; ++b) div[a] += D(1 + b, Dim + sym_index(a, b));
+        Vec<Dim> div = Vec<Dim>::Zero();  // the conservative form adds its stress force later
+        if (!conservative)
+          for (int a = 0; a < Dim; ++a)
+            for (int b = 0; b < Dim; ++b) div[a] += D(1 + b, Dim + sym_index(a, b));
         const double rho = s.rho[i];
         Mat3 L3 = Mat3::Zero();
         L3.template topLeftCorner<Dim, Dim>() = L;
@@ -137,8 +168,12 @@ class MsphScheme final : public Package<Dim> {
             L3(2, 2) = vr_r;
             drho -= rho * vr_r;
             const double Stt = stress ? s.S[i](2, 2) : 0.0;
-            div[0] += (sig_[i](0, 0) - (-s.p[i] + Stt)) / rr;
-            div[1] += sig_[i](0, 1) / rr;
+            if (conservative) {
+              div[0] -= (-s.p[i] + Stt) / rr;  // hoop force; the pair pass adds the rest
+            } else {
+              div[0] += (sig_[i](0, 0) - (-s.p[i] + Stt)) / rr;
+              div[1] += sig_[i](0, 1) / rr;
+            }
           }
         }
         Mat3 sigma3 = -s.p[i] * Mat3::Identity();
@@ -160,6 +195,7 @@ class MsphScheme final : public Package<Dim> {
     last_counts_ = counts;
     fell_ = fell;
     fell_example_ = fell_example;
+    if (conservative) add_conservative_stress_force(s, r);
   }
 
   long correction_fallbacks(std::size_t& example) const override {
@@ -222,6 +258,63 @@ class MsphScheme final : public Package<Dim> {
     surface_ = count;
   }
 
+  // The stress force of the conservative form (see the header), after the operators G_ of all
+  // particles are known:
+  //   dv_i/dt += sigma_i (sum_j w_ij) / rho_i - sum_j (V_j / m_i) sigma_j w_ji
+  // with V_j / m_i = V_j / mu_i in plane geometry and 2 pi |r_j| V_j / m_i (the ring volume of j
+  // over the ring mass of i; V_j is its area) in the axisymmetric mode. w_ij = G_i psi(d) V_j,
+  // d = x_j - x_i; w_ji = R G_p psi(R (x_i - x_j)) V_i, for a ghost j of particle p mirrored by
+  // the sign flips R (R = I, p = j for a real j): its source's operator at the mirror image of i.
+  // One psi serves both: psi_m(-R d) = s_m psi_m(d), s = +1 for the value, -R_a for the gradient
+  // entry a, R_a R_b for the second derivative ab.
+  void add_conservative_stress_force(const ParticleState<Dim>& s, Rates<Dim>& r) const {
+    using Basis = typename System::Basis;
+    const std::size_t n = s.size();
+    const NeighbourList& list = nb_.list();
+    const Domain<Dim>& dom = nb_.domain();
+    const Vec<Dim>* const X = nb_.positions(s);
+    const std::vector<double>& h_e = f_.h;
+    const std::vector<double>& V_e = f_.V;
+    const std::vector<MirrorPlane>& planes = nb_.planes();
+    const bool axi = opt_.axisymmetric;
+    const auto signs = [](const Vec<Dim>& R) {  // s for the flips R
+      typename Basis::Vector sg;
+      sg[0] = 1.0;
+      for (int a = 0; a < Dim; ++a) sg[1 + a] = -R[a];
+      if constexpr (Order == 2) {
+        for (int a = 0; a < Dim; ++a)
+          for (int b = a; b < Dim; ++b) sg[Basis::index(a, b)] = R[a] * R[b];
+      }
+      return sg;
+    };
+    const typename Basis::Vector real_signs = signs(Vec<Dim>::Ones());
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double hi = h_e[i];
+      Vec<Dim> wsum = Vec<Dim>::Zero(), f = Vec<Dim>::Zero();
+      typename Basis::Vector psi;
+      for (const Index j : list.row(i)) {
+        const Vec<Dim> d = -dom.separation(X[i], X[j]);  // x_j - x_i
+        System::test_functions(d, 0.5 * (hi + h_e[j]), psi);
+        wsum += System::weight(G_[i], psi, V_e[j]);
+        Vec<Dim> wji;
+        if (j < n) {
+          wji = System::weight(G_[j], real_signs.cwiseProduct(psi), V_e[i]);
+        } else {
+          Vec<Dim> R = Vec<Dim>::Ones();
+          const std::uint32_t mask = nb_.ghost_planes(j - n);
+          for (std::size_t k = 0; k < planes.size(); ++k)
+            if (mask & (1u << k)) R[planes[k].axis] = -R[planes[k].axis];
+          wji = R.cwiseProduct(System::weight(G_[nb_.ghost_source(j - n)], signs(R).cwiseProduct(psi), V_e[i]));
+        }
+        const double Vj = axi ? std::abs(X[j][0]) * V_e[j] : V_e[j];
+        f -= Vj * (sige_[j] * wji);
+      }
+      const double inv_m = axi ? 2.0 * std::numbers::pi / s.m[i] : 1.0 / f_.mu[i];
+      r.dv[i] += sige_[i] * wsum / s.rho[i] + inv_m * f;
+    }
+  }
+
   static Fields pack(const Vec<Dim>& v, const Mat<Dim>& sig) {
     Fields f;
     for (int a = 0; a < Dim; ++a) f[a] = v[a];
@@ -235,6 +328,7 @@ class MsphScheme final : public Package<Dim> {
   NeighbourFields<Dim> f_;
   std::vector<Mat<Dim>> sig_, sige_;
   std::vector<Fields> fe_;  // pack(v, sigma) over particles and ghosts
+  std::vector<typename System::GradientOperator> G_;  // conservative form: each particle's operator
   FallbackCounts last_counts_;
   std::size_t fell_ = 0, fell_example_ = 0;
   bool traction_free_ = true;

@@ -100,57 +100,102 @@ class TaylorSystem {
     B_.noalias() += psi * f;
   }
 
+  // The gradient rows of a level's solution operator, unscaled (Dim x N): the gradient the level
+  // returns for fields passed as f_j - f_i is, j over the neighbours,
+  //   grad f_i = sum_j w_ij (f_j - f_i),   w_ij = G psi(x_j - x_i, h_ij) V_j
+  // with the unscaled test functions psi (taylor_basis.hpp with l = 1; weight()). From the
+  // scaled inverse, G_m = G~_m l^(|m| - 1) for column m, where G~ is
+  //   order2          rows 1..Dim of K~^-1
+  //   order1          rows 1..Dim of K~1^-1 on the first N1 columns, 0 beyond
+  //   normalised_sph  K~g^-1 on the gradient columns 1..Dim, 0 elsewhere
+  //   sph             -I on the gradient columns, 0 elsewhere
+  // The self term drops out of sum_j w_ij (f_j - f_i). Used where the weights of a particle's
+  // operator on its neighbours are needed after the solve (the conservative MSPH momentum
+  // equation, msph/msph_scheme.hpp).
+  using GradientOperator = Eigen::Matrix<double, Dim, N>;
+
+  // psi(d, h) unscaled, for weight() and the callers that reuse it.
+  static void test_functions(const Vec<Dim>& d, double h, typename Basis::Vector& psi) {
+    Basis::template test_functions<Kernel>(d, h, 1.0, psi);
+  }
+  // w_ij = G psi V.
+  static Vec<Dim> weight(const GradientOperator& G, const typename Basis::Vector& psi, double V) {
+    return V * (G * psi);
+  }
+
   // Solves K D = B at the highest level whose matrix passes the condition test; f_i are the
   // particle's own values (used by the two SPH levels). Returns the level used; never fails
-  // (the sph level always succeeds) and gives finite D for finite input.
-  Level solve(const Fields& f_i, Result& D, double rcond_min = default_rcond_min) const {
+  // (the sph level always succeeds) and gives finite D for finite input. With G, also that
+  // level's gradient operator (see GradientOperator).
+  Level solve(const Fields& f_i, Result& D, double rcond_min = default_rcond_min,
+              GradientOperator* G = nullptr) const {
     if constexpr (Order == 2) {
-      if (solve_at(Level::order2, f_i, D, rcond_min)) return Level::order2;
+      if (solve_at(Level::order2, f_i, D, rcond_min, G)) return Level::order2;
     }
-    if (solve_at(Level::order1, f_i, D, rcond_min)) return Level::order1;
-    if (solve_at(Level::normalised_sph, f_i, D, rcond_min)) return Level::normalised_sph;
-    solve_at(Level::sph, f_i, D, rcond_min);
+    if (solve_at(Level::order1, f_i, D, rcond_min, G)) return Level::order1;
+    if (solve_at(Level::normalised_sph, f_i, D, rcond_min, G)) return Level::normalised_sph;
+    solve_at(Level::sph, f_i, D, rcond_min, G);
     return Level::sph;
   }
 
-  // Solves at one level; false (D unspecified) when that level's matrix fails the condition
-  // test or the level is above Order.
-  bool solve_at(Level level, const Fields& f_i, Result& D,
-                double rcond_min = default_rcond_min) const {
+  // Solves at one level; false (D and G unspecified) when that level's matrix fails the
+  // condition test or the level is above Order.
+  bool solve_at(Level level, const Fields& f_i, Result& D, double rcond_min = default_rcond_min,
+                GradientOperator* G = nullptr) const {
     switch (level) {
       case Level::order2:
         if constexpr (Order == 2) {
           Result Ds;
-          if (!solve_block<N>(K_, B_, Ds, rcond_min)) return false;
+          Matrix inv;
+          if (!solve_block<N>(K_, B_, Ds, rcond_min, inv)) return false;
           unscale(Ds, D);
+          if (G) {
+            *G = inv.template middleRows<Dim>(1);
+            unscale_operator(*G);
+          }
           return true;
         } else {
           return false;
         }
       case Level::order1: {
         Eigen::Matrix<double, N1, F> Ds;
+        Eigen::Matrix<double, N1, N1> inv;
         if (!solve_block<N1>(K_.template topLeftCorner<N1, N1>(), B_.template topRows<N1>(), Ds,
-                             rcond_min))
+                             rcond_min, inv))
           return false;
         D.setZero();
         D.template topRows<N1>() = Ds;
         unscale(D, D);
+        if (G) {
+          G->setZero();
+          G->template leftCols<N1>() = inv.template middleRows<Dim>(1);
+          unscale_operator(*G);
+        }
         return true;
       }
       case Level::normalised_sph: {
         if (!(l_ > 0.0)) return false;
         const Eigen::Matrix<double, Dim, F> rhs = sph_sum(f_i);  // -(sum V (f_j - f_i) grad_i W) l
         Eigen::Matrix<double, Dim, F> g;
-        if (!solve_block<Dim>(K_.template block<Dim, Dim>(1, 1), rhs, g, rcond_min)) return false;
+        Eigen::Matrix<double, Dim, Dim> inv;
+        if (!solve_block<Dim>(K_.template block<Dim, Dim>(1, 1), rhs, g, rcond_min, inv)) return false;
         D.setZero();
         D.row(0) = f_i;
         D.template middleRows<Dim>(1) = g * inv_l_;
+        if (G) {
+          G->setZero();
+          G->template middleCols<Dim>(1) = inv;  // gradient columns: l^0
+        }
         return true;
       }
       case Level::sph: {
         D.setZero();
         D.row(0) = f_i;
         if (l_ > 0.0) D.template middleRows<Dim>(1) = -sph_sum(f_i) * inv_l_;
+        if (G) {
+          G->setZero();
+          G->template middleCols<Dim>(1) = -Eigen::Matrix<double, Dim, Dim>::Identity();
+        }
         return true;
       }
     }
@@ -207,6 +252,12 @@ class TaylorSystem {
   // B~_a - f_i K~_a0 = l sum_j V_j (f_j - f_i) dW/dx_j,a = -l sum_j V_j (f_j - f_i) grad_i,a W.
   Eigen::Matrix<double, Dim, F> sph_sum(const Fields& f_i) const {
     return B_.template middleRows<Dim>(1) - K_.template block<Dim, 1>(1, 0) * f_i;
+  }
+
+  // G_m = G~_m l^(|m| - 1) (see GradientOperator).
+  void unscale_operator(GradientOperator& G) const {
+    G.col(0) *= inv_l_;
+    if constexpr (Order == 2) G.template rightCols<N - N1>() *= l_;
   }
 
   // D_n = D~_n / l^|n|.
@@ -278,11 +329,10 @@ class TaylorSystem {
     return invert<M>(m, inv);
   }
 
-  // x = a^-1 b if a passes the condition test and x is finite.
+  // x = a^-1 b (and the inverse) if a passes the condition test and x is finite.
   template <int M, class A, class Bm, class X>
-  static bool solve_block(const A& a, const Bm& b, X& x, double rcond_min) {
+  static bool solve_block(const A& a, const Bm& b, X& x, double rcond_min, Eigen::Matrix<double, M, M>& inv) {
     const Eigen::Matrix<double, M, M> m = a;
-    Eigen::Matrix<double, M, M> inv;
     const double rc = invert<M>(m, inv);
     if (!(rc >= rcond_min)) return false;  // also rejects NaN
     x.noalias() = inv * b;

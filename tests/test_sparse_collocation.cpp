@@ -2,7 +2,8 @@
 // msph/sparse_collocation.hpp, msph/poisson_collocation.hpp, msph/elastostatic_collocation.hpp,
 // msph/sparse_solver.hpp):
 //   weights   the explicit weights reproduce TaylorSystem's D at every level of the fallback
-//             chain, and the global sparse operators reproduce it particle by particle;
+//             chain (and its compact GradientOperator their gradient rows on the neighbours),
+//             and the global sparse operators reproduce it particle by particle;
 //   exactness polynomial manufactured solutions that the operators differentiate exactly
 //             (quadratic for MSPH-2, linear for MSPH-1) are recovered to round-off by the
 //             collocated Poisson and elastostatic problems (regular and jittered lattices);
@@ -57,7 +58,7 @@ void check_weights(const RectangleLattice& lat) {
   std::vector<CorrectionLevel> levels = {CorrectionLevel::order1, CorrectionLevel::normalised_sph,
                                          CorrectionLevel::sph};
   if (Order == 2) levels.insert(levels.begin(), CorrectionLevel::order2);
-  double worst = 0.0;
+  double worst = 0.0, worst_operator = 0.0;
   for (std::size_t i = 0; i < lat.size(); ++i) {
     W w;
     Sys sys;
@@ -80,7 +81,8 @@ void check_weights(const RectangleLattice& lat) {
     }
     for (const CorrectionLevel lev : levels) {
       typename Sys::Result D;
-      BOOST_REQUIRE(sys.solve_at(lev, fi, D, 0.0));
+      typename Sys::GradientOperator G;
+      BOOST_REQUIRE(sys.solve_at(lev, fi, D, 0.0, &G));
       typename W::Weights wt;
       w.weights_at(lev, wt);
       const Eigen::VectorXd Dw = wt * f;
@@ -88,12 +90,22 @@ void check_weights(const RectangleLattice& lat) {
         const double scale = std::pow(lat.h[i], TaylorBasis<Order, 2>::derivative_order(n));
         worst = std::max(worst, std::abs(Dw[n] - D(n, 0)) * scale);
       }
+      // the compact gradient operator gives the same neighbour weights (the self weight differs
+      // by design: it applies to f_j - f_i)
+      k = 1;
+      for (const Index j : nl.row(i)) {
+        typename Sys::Basis::Vector psi;
+        Sys::test_functions(lat.x[j] - lat.x[i], 0.5 * (lat.h[i] + lat.h[j]), psi);
+        const Vec<2> wg = Sys::weight(G, psi, lat.V[j]);
+        worst_operator = std::max(worst_operator, (wg - wt.template block<2, 1>(1, k++)).norm() * lat.h[i]);
+      }
     }
     // The chain's choice.
     typename Sys::Result D;
     BOOST_TEST((w.level() == sys.solve(fi, D)));
   }
   BOOST_TEST(worst < 1e-11);
+  BOOST_TEST(worst_operator < 1e-11);
 }
 
 // Sparse operators against per-particle solve().

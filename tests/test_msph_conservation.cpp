@@ -1,0 +1,162 @@
+// The conservative MSPH form (scheme.msph_form = "conservative", msph/msph_scheme.hpp): its
+// stress forces are minus the derivative of the stress power sum_i V_i sigma_i : L_i with
+// respect to the velocities, so the semi-discrete equations conserve the total energy and the
+// linear momentum exactly. Checked on an elastic impact of two blocks of different sizes, one
+// moving obliquely, without artificial viscosity (whose leapfrog lag is O(dt), see
+// test_elastic_wave.cpp), in plane strain and in the axisymmetric mode (a cylinder on a plate:
+// z momentum), at MSPH orders 1 and 2:
+//   momentum  the change is round-off: below 1e-12 of the initial momentum (the pair forces are
+//             opposite term by term; the strong form loses 2.5 % here in 0.3 us);
+//   energy    what is left is the leapfrog's O(dt^2) error: it must fall by more than 3 when
+//             the CFL factor halves (the strong form gains 8 % (plane) and 22 % (axisymmetric)
+//             in the same 0.3 us, whatever the step).
+#define BOOST_TEST_MODULE msph_conservation
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "test_support.hpp"
+
+using namespace msph;
+
+namespace {
+
+const std::string kMaterial = R"(
+[simulation]
+end_time = 3.0e-7
+[scheme]
+method = "msph"
+msph_form = "conservative"
+av_alpha = 0.0
+av_beta = 0.0
+[materials.glass]
+density = 2230.0
+eos = { type = "linear", bulk_modulus = 45.4e9 }
+strength = { type = "elastic", shear_modulus = 27.9e9 }
+[output]
+series_interval = 0.0
+)";
+
+// plane strain: a 1 mm square striker at (20, 5) m/s against a 1.5 x 1.1 mm block, offset so
+// that the contact is not symmetric
+const std::string kPlane = R"(
+[[bodies]]
+name = "striker"
+material = "glass"
+shape = "box"
+lower = [0.0, 0.0]
+upper = [1.0e-3, 1.0e-3]
+spacing = 5.0e-5
+velocity = [20.0, 5.0]
+[[bodies]]
+name = "target"
+material = "glass"
+shape = "box"
+lower = [1.0e-3, -3.0e-4]
+upper = [2.5e-3, 8.0e-4]
+spacing = 5.0e-5
+velocity = [0.0, 0.0]
+)";
+
+// axisymmetric: a cylinder of radius 0.8 mm at -20 m/s on a plate of radius 1.5 mm
+const std::string kAxisymmetric = R"(
+[[bodies]]
+name = "striker"
+material = "glass"
+shape = "box"
+lower = [0.0, 0.0]
+upper = [8.0e-4, 1.0e-3]
+spacing = 5.0e-5
+velocity = [0.0, -20.0]
+[[bodies]]
+name = "target"
+material = "glass"
+shape = "box"
+lower = [0.0, -1.0e-3]
+upper = [1.5e-3, 0.0]
+spacing = 5.0e-5
+velocity = [0.0, 0.0]
+)";
+
+struct Balance {
+  double energy_error = 0.0;  // max over the samples of |E / E0 - 1|
+  double momentum_change[2] = {0.0, 0.0};
+  double momentum0[2] = {0.0, 0.0};
+};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  return out;
+}
+
+Balance run(const std::string& geometry, const std::string& bodies, int order, double cfl) {
+  const auto dir = test::temp_dir("msph_conservation");
+  std::string scene = kMaterial + bodies;
+  scene.insert(scene.find("end_time"), "geometry = \"" + geometry + "\"\n");
+  test::write_text(dir / "scene.toml", scene);
+  std::string err;
+  BOOST_REQUIRE_MESSAGE(test::run_msph("run " + (dir / "scene.toml").string() + " --quiet --out " + (dir / "o").string() +
+                                           " --set scheme.order=" + std::to_string(order) +
+                                           " --set scheme.cfl=" + std::to_string(cfl), &err) == 0, err);
+  std::stringstream csv(test::read_text(dir / "o" / "series.csv"));
+  std::string line;
+  std::getline(csv, line);
+  const std::vector<std::string> head = split(line);
+  int e = -1, px = -1, py = -1;
+  for (int k = 0; k < int(head.size()); ++k) {
+    if (head[k] == "total_energy") e = k;
+    if (head[k] == "momentum_x") px = k;
+    if (head[k] == "momentum_y") py = k;
+  }
+  BOOST_REQUIRE(e >= 0 && px >= 0 && py >= 0);
+  Balance b;
+  double E0 = 0.0;
+  bool first = true;
+  while (std::getline(csv, line)) {
+    const std::vector<std::string> c = split(line);
+    const double E = std::stod(c[e]), p[2] = {std::stod(c[px]), std::stod(c[py])};
+    if (first) {
+      E0 = E;
+      b.momentum0[0] = p[0], b.momentum0[1] = p[1];
+      first = false;
+    }
+    b.energy_error = std::max(b.energy_error, std::abs(E / E0 - 1.0));
+    for (int a = 0; a < 2; ++a) b.momentum_change[a] = p[a] - b.momentum0[a];
+  }
+  BOOST_REQUIRE(!first);
+  return b;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(plane_strain_impact) {
+  for (int order : {1, 2}) {
+    const Balance coarse = run("plane_strain", kPlane, order, 0.4), fine = run("plane_strain", kPlane, order, 0.2);
+    BOOST_TEST_MESSAGE("plane strain MSPH-" << order << ": energy error " << coarse.energy_error << " (cfl 0.4), "
+                                            << fine.energy_error << " (cfl 0.2); momentum change "
+                                            << fine.momentum_change[0] << ", " << fine.momentum_change[1]);
+    const double p0 = std::hypot(fine.momentum0[0], fine.momentum0[1]);
+    for (const Balance* b : {&coarse, &fine})
+      for (int a = 0; a < 2; ++a) BOOST_TEST(std::abs(b->momentum_change[a]) < 1e-12 * p0);
+    BOOST_TEST(coarse.energy_error / fine.energy_error > 3.0);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(axisymmetric_impact) {
+  for (int order : {1, 2}) {
+    const Balance coarse = run("axisymmetric", kAxisymmetric, order, 0.4),
+                  fine = run("axisymmetric", kAxisymmetric, order, 0.2);
+    BOOST_TEST_MESSAGE("axisymmetric MSPH-" << order << ": energy error " << coarse.energy_error << " (cfl 0.4), "
+                                            << fine.energy_error << " (cfl 0.2); z momentum change "
+                                            << fine.momentum_change[1]);
+    const double pz0 = std::abs(fine.momentum0[1]);
+    for (const Balance* b : {&coarse, &fine}) BOOST_TEST(std::abs(b->momentum_change[1]) < 1e-12 * pz0);
+    BOOST_TEST(coarse.energy_error / fine.energy_error > 3.0);
+  }
+}

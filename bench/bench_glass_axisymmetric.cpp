@@ -10,6 +10,7 @@
 // from minute to minute).
 //
 // Usage: bench_glass_axisymmetric [n1 n2 ...] [--steps S] [--method classic|msph] [--order k]
+//                                 [--form strong|conservative] (MSPH: scheme.msph_form)
 //                                 [--geometry axisymmetric|3d] [--skin S] [--threads T] [--repeat R]
 #include <omp.h>
 
@@ -28,10 +29,12 @@ namespace {
 
 // Plate [0, R] x [-H, 0] in (r, z) (3D: [-R, R]^2 x [-H, 0]), sphere of radius a above it;
 // spacing dx chosen so that the plate holds about n particles (the sphere adds a few per cent).
-std::string scene_text(double n, const std::string& method, int order, bool three_d, const std::string& skin) {
+std::string scene_text(double n, const std::string& method, int order, const std::string& form, bool three_d,
+                       const std::string& skin) {
   const double R = 2.0e-3, H = 2.0e-3, a = 0.25e-3;
   const double dx = three_d ? std::cbrt(4.0 * R * R * H / n) : std::sqrt(R * H / n);
   const std::string skin_line = skin.empty() ? std::string() : "neighbour_skin = " + skin;
+  const std::string form_line = method == "msph" ? "msph_form = \"" + form + "\"" : std::string();
   const std::string centre = three_d ? fmt::format("[0.0, 0.0, {}]", a + dx) : fmt::format("[0.0, {}]", a + dx);
   const std::string lower = three_d ? fmt::format("[{}, {}, {}]", -R, -R, -H) : fmt::format("[0.0, {}]", -H);
   const std::string upper = three_d ? fmt::format("[{}, {}, 0.0]", R, R) : fmt::format("[{}, 0.0]", R);
@@ -45,6 +48,7 @@ method = "{}"
 order = {}
 kernel = "cubic_spline"
 h_over_dx = 1.3
+{}
 {}
 [materials.steel]
 preset = "steel_4340"
@@ -67,7 +71,7 @@ upper = {}
 spacing = {}
 [output]
 snapshot_interval = 0.0
-)", three_d ? "3d" : "axisymmetric", method, order, skin_line, centre, a, dx, velocity, lower, upper, dx);
+)", three_d ? "3d" : "axisymmetric", method, order, skin_line, form_line, centre, a, dx, velocity, lower, upper, dx);
 }
 
 // The result of the fastest run of one case.
@@ -112,7 +116,7 @@ void print(const Best& b, int threads) {
 int main(int argc, char** argv) {
   std::vector<double> sizes;
   long steps = 20;
-  std::string method = "classic", geometry = "axisymmetric", skin;
+  std::string method = "classic", geometry = "axisymmetric", skin, form = "strong";
   int order = 1, repeat = 1;
   std::vector<int> thread_counts = {1, 2};
   for (int k = 1; k < argc; ++k) {
@@ -120,6 +124,7 @@ int main(int argc, char** argv) {
     if (a == "--steps" && k + 1 < argc) steps = std::atol(argv[++k]);
     else if (a == "--method" && k + 1 < argc) method = argv[++k];
     else if (a == "--order" && k + 1 < argc) order = std::atoi(argv[++k]);
+    else if (a == "--form" && k + 1 < argc) form = argv[++k];
     else if (a == "--geometry" && k + 1 < argc) geometry = argv[++k];
     else if (a == "--skin" && k + 1 < argc) skin = argv[++k];
     else if (a == "--threads" && k + 1 < argc) thread_counts = {std::atoi(argv[++k])};
@@ -137,7 +142,7 @@ int main(int argc, char** argv) {
   // Repeats interleave the thread counts (1, 2, 1, 2, ...) so that each sees the same drift of
   // this machine's speed; the fastest run of each is printed.
   for (double n : sizes) {
-    const std::string text = scene_text(n, method, order, three_d, skin);
+    const std::string text = scene_text(n, method, order, form, three_d, skin);
     std::vector<Best> best(thread_counts.size());
     for (int k = 0; k < repeat; ++k)
       for (std::size_t t = 0; t < thread_counts.size(); ++t) {

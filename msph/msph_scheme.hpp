@@ -37,8 +37,11 @@
 // energy are conserved exactly by the semi-discrete equations, as in the classic scheme; the
 // price is consistency of the force: it is the adjoint of a first- or second-order gradient, not
 // itself a consistent divergence at irregular particles, and at a free surface it carries the
-// traction-free condition weakly (no surface projection; the surface order rule is not
-// applied). The velocity gradient, continuity and energy equations are those of the strong form.
+// traction-free condition weakly (no surface projection of the stress). The surface order rule
+// stays: MSPH-2's free-surface particles use order 1 (measured on the quick glass scene: with
+// order 2 there the back surface of the plate first spalls at 3.0 us instead of 0.49 us; classic
+// SPH 0.47 us, the paper about 0.4 us). The velocity gradient, continuity and energy equations
+// are those of the strong form.
 // The viscosity's pair terms take the classic scheme's ring weight (r_i + |r_j|) / (2 r_i) in
 // the axisymmetric mode, so that they conserve as well. Cost: a second pass over the pairs.
 #include <algorithm>
@@ -70,8 +73,6 @@ class MsphScheme final : public Package<Dim> {
 
   void evaluate(ParticleState<Dim>& s, double /*t*/, Rates<Dim>& r) override {
     const std::size_t n = s.size();
-    const NeighbourList& list = nb_.list();
-    const Domain<Dim>& dom = nb_.domain();
     const bool stress = s.has_stress();
     // per-evaluation fields over particles and ghosts
     sig_.resize(n);
@@ -83,6 +84,98 @@ class MsphScheme final : public Package<Dim> {
     }
     f_.extend_masses(nb_, s, opt_.axisymmetric);
     f_.extend_state(nb_, s);
+    const bool conservative = opt_.msph_form == MsphForm::conservative;
+    if (traction_free_ && !conservative) free_surface_tractions(s);
+    nb_.extend(sig_, sige_, reflect_tensor<Mat<Dim>>);
+    if (conservative) {
+      // the Taylor systems only need the velocity (the stress enters through the operators)
+      G_.resize(n);
+      fv_.resize(sige_.size());
+#pragma omp parallel for schedule(static)
+      for (std::size_t j = 0; j < fv_.size(); ++j) fv_[j] = f_.v[j].transpose();
+      particle_rates<Dim>(s, r, fv_);
+      add_conservative_stress_force(s, r);
+    } else {
+      // the fields of every particle and ghost packed once (each is read by all its neighbours)
+      fe_.resize(sige_.size());
+#pragma omp parallel for schedule(static)
+      for (std::size_t j = 0; j < fe_.size(); ++j) fe_[j] = pack(f_.v[j], sige_[j]);
+      particle_rates<F>(s, r, fe_);
+    }
+  }
+
+  long correction_fallbacks(std::size_t& example) const override {
+    example = fell_example_;
+    return static_cast<long>(fell_);
+  }
+
+  void series_header(std::vector<std::string>& h) const override {
+    for (int k = 0; k < correction_level_count; ++k)
+      h.push_back("msph_" + std::string(correction_level_name(static_cast<CorrectionLevel>(k))));
+    h.push_back("msph_surface");
+  }
+  void series_values(std::vector<double>& v) const override {
+    for (int k = 0; k < correction_level_count; ++k) v.push_back(double(last_counts_.n[k]));
+    v.push_back(double(surface_));
+  }
+
+ private:
+  // Index of sigma_ab among the S symmetric components (a <= b, row-major upper triangle).
+  static constexpr int sym_index(int a, int b) {
+    if (a > b) return sym_index(b, a);
+    return a * Dim - a * (a - 1) / 2 + (b - a);
+  }
+  // Traction-free free surfaces (the strong form). A particle whose kernel sum sum_j V_j W_ij (itself included) is
+  // below 0.9 lies at a free surface (an interior particle of a lattice has 1 to within a few
+  // per cent; a plane surface particle about 1/2); its outward normal is n = -g / |g|,
+  // g = sum_j V_j grad_i W_ij. The stress that enters the corrected divergence is replaced there
+  // by its projection with no traction on the surface, sigma' = sigma - t n^T - n t^T +
+  // (n . t) n n^T, t = sigma n (so sigma' n = 0): the strong form then sees the boundary
+  // condition sigma . n = 0, without which collocation of div sigma at a free surface is
+  // unstable. Mirror ghosts count as neighbours, so symmetry planes are not surfaces.
+  void free_surface_tractions(const ParticleState<Dim>& s) {
+    const std::size_t n = s.size();
+    const NeighbourList& list = nb_.list();
+    const Domain<Dim>& dom = nb_.domain();
+    surface_ = 0;
+    surface_flag_.assign(n, 0);
+    std::size_t count = 0;
+    const Vec<Dim>* const X = nb_.positions(s);
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : count)
+    for (std::size_t i = 0; i < n; ++i) {
+      double w = f_.V[i] * K::W(0.0, f_.h[i]);
+      Vec<Dim> g = Vec<Dim>::Zero();
+      for (const Index j : list.row(i)) {
+        const Vec<Dim> dx = dom.separation(X[i], X[j]);
+        const double rr = dx.norm();
+        const double hij = 0.5 * (f_.h[i] + f_.h[j]);
+        const double V = f_.V[j];
+        w += V * K::W(rr, hij);
+        g += V * K::gradW(dx, rr, hij);
+      }
+      if (w < surface_kernel_sum && g.norm() > 0.0) {
+        const Vec<Dim> nrm = -g.normalized();
+        const Vec<Dim> t = sig_[i] * nrm;
+        sig_[i] += -t * nrm.transpose() - nrm * t.transpose() + nrm.dot(t) * nrm * nrm.transpose();
+        surface_flag_[i] = 1;
+        ++count;
+      }
+    }
+    surface_ = count;
+  }
+
+  // The Taylor systems of every particle, solved for the NF packed fields fe (F: velocity and
+  // stress, the strong form; Dim: velocity only, the conservative form, which keeps each
+  // particle's gradient operator in G_), and the rates that follow from them; the artificial
+  // viscosity on the same pass over the pairs.
+  template <int NF>
+  void particle_rates(ParticleState<Dim>& s, Rates<Dim>& r, const std::vector<Eigen::Matrix<double, 1, NF>>& fe) {
+    using Sys = TaylorSystem<Shape, Order, Dim, NF>;
+    using PackedFields = typename Sys::Fields;
+    const std::size_t n = s.size();
+    const NeighbourList& list = nb_.list();
+    const Domain<Dim>& dom = nb_.domain();
+    const bool stress = s.has_stress();
     const std::vector<double>& mu_e = f_.mu;  // over particles and ghosts
     const std::vector<double>& h_e = f_.h;
     const std::vector<double>& rho_e = f_.rho;
@@ -90,34 +183,28 @@ class MsphScheme final : public Package<Dim> {
     const std::vector<Vec<Dim>>& v_e = f_.v;
     const std::vector<double>& V_e = f_.V;
     const Vec<Dim>* const X = nb_.positions(s);
-    const bool conservative = opt_.msph_form == MsphForm::conservative;
-    if (traction_free_ && !conservative) free_surface_tractions(s);
-    if (conservative) G_.resize(n);
-    nb_.extend(sig_, sige_, reflect_tensor<Mat<Dim>>);
-    // the fields of every particle and ghost packed once (each is read by all its neighbours)
-    fe_.resize(sige_.size());
-#pragma omp parallel for schedule(static)
-    for (std::size_t j = 0; j < fe_.size(); ++j) fe_[j] = pack(v_e[j], sige_[j]);
+    const bool conservative = NF == Dim;
     FallbackCounts counts;
     std::size_t fell = 0, fell_example = n;  // fell below the level asked for (guarded runs)
+    std::size_t surface = 0;                 // the conservative form's surface count
 #pragma omp parallel
     {
       FallbackCounts local;
-      std::size_t local_fell = 0, local_example = n;
+      std::size_t local_fell = 0, local_example = n, local_surface = 0;
 #pragma omp for schedule(dynamic, 256)
       for (std::size_t i = 0; i < n; ++i) {
-        const Fields fi = fe_[i];
+        const PackedFields fi = fe[i];
         const bool ring_weight = conservative && opt_.axisymmetric;  // see the header
         const double ri = std::max(X[i][0], 1e-3 * h_e[i]);
-        System sys;
+        Sys sys;
         sys.reset(h_e[i]);
-        sys.add(Vec<Dim>::Zero(), V_e[i], h_e[i], Fields::Zero());
+        sys.add(Vec<Dim>::Zero(), V_e[i], h_e[i], PackedFields::Zero());
         Vec<Dim> dv_visc = Vec<Dim>::Zero();
         double de_visc = 0.0;
         for (const Index j : list.row(i)) {
           const Vec<Dim> dx = dom.separation(X[i], X[j]);  // x_i - x_j
           const double hij = 0.5 * (h_e[i] + h_e[j]);
-          sys.add(-dx, V_e[j], hij, fe_[j] - fi);
+          sys.add(-dx, V_e[j], hij, fe[j] - fi);
           const Vec<Dim> vij = v_e[i] - v_e[j];
           const double vx = vij.dot(dx);
           if (vx < 0.0) {
@@ -129,20 +216,32 @@ class MsphScheme final : public Package<Dim> {
             de_visc += 0.5 * mw * pij * vij.dot(gW);
           }
         }
-        typename System::GradientOperator* const Gi = conservative ? &G_[i] : nullptr;
-        typename System::Result D;
-        if (Order == 2 && !surface_flag_.empty() && surface_flag_[i]) {
+        typename Sys::GradientOperator* const Gi = conservative ? &G_[i] : nullptr;
+        typename Sys::Result D;
+        bool at_surface = false;
+        if constexpr (Order == 2) {
+          if (conservative) {
+            // free_surface_tractions' test, read off the assembled system: K~_00 = sum_j V_j W_ij
+            // and K~_a0 = -l sum_j V_j grad_i,a W_ij (taylor_system.hpp)
+            const typename Sys::Matrix& Km = sys.scaled_matrix();
+            at_surface = Km(0, 0) < surface_kernel_sum && Km.col(0).template segment<Dim>(1).squaredNorm() > 0.0;
+            local_surface += at_surface;
+          } else {
+            at_surface = !surface_flag_.empty() && surface_flag_[i];
+          }
+        }
+        if (at_surface) {
           // free-surface particles: order 1 (the one-sided order-2 system is accurate only
           // near its condition limit there and destabilises the strong form); lower levels as usual
-          if (sys.solve_at(CorrectionLevel::order1, Fields::Zero(), D, default_rcond_min, Gi)) {
+          if (sys.solve_at(CorrectionLevel::order1, PackedFields::Zero(), D, default_rcond_min, Gi)) {
             local.add(CorrectionLevel::order1);
           } else {
-            local.add(sys.solve(Fields::Zero(), D, default_rcond_min, Gi));
+            local.add(sys.solve(PackedFields::Zero(), D, default_rcond_min, Gi));
             ++local_fell;
             local_example = std::min(local_example, i);
           }
         } else {
-          const CorrectionLevel got = sys.solve(Fields::Zero(), D, default_rcond_min, Gi);
+          const CorrectionLevel got = sys.solve(PackedFields::Zero(), D, default_rcond_min, Gi);
           local.add(got);
           if (got != (Order == 2 ? CorrectionLevel::order2 : CorrectionLevel::order1)) {
             ++local_fell;
@@ -154,7 +253,7 @@ class MsphScheme final : public Package<Dim> {
         for (int a = 0; a < Dim; ++a)
           for (int b = 0; b < Dim; ++b) L(a, b) = D(1 + b, a);
         Vec<Dim> div = Vec<Dim>::Zero();  // the conservative form adds its stress force later
-        if (!conservative)
+        if constexpr (NF == F)
           for (int a = 0; a < Dim; ++a)
             for (int b = 0; b < Dim; ++b) div[a] += D(1 + b, Dim + sym_index(a, b));
         const double rho = s.rho[i];
@@ -190,72 +289,13 @@ class MsphScheme final : public Package<Dim> {
         counts.merge(local);
         fell += local_fell;
         fell_example = std::min(fell_example, local_example);
+        surface += local_surface;
       }
     }
     last_counts_ = counts;
     fell_ = fell;
     fell_example_ = fell_example;
-    if (conservative) add_conservative_stress_force(s, r);
-  }
-
-  long correction_fallbacks(std::size_t& example) const override {
-    example = fell_example_;
-    return static_cast<long>(fell_);
-  }
-
-  void series_header(std::vector<std::string>& h) const override {
-    for (int k = 0; k < correction_level_count; ++k)
-      h.push_back("msph_" + std::string(correction_level_name(static_cast<CorrectionLevel>(k))));
-    h.push_back("msph_surface");
-  }
-  void series_values(std::vector<double>& v) const override {
-    for (int k = 0; k < correction_level_count; ++k) v.push_back(double(last_counts_.n[k]));
-    v.push_back(double(surface_));
-  }
-
- private:
-  // Index of sigma_ab among the S symmetric components (a <= b, row-major upper triangle).
-  static constexpr int sym_index(int a, int b) {
-    if (a > b) return sym_index(b, a);
-    return a * Dim - a * (a - 1) / 2 + (b - a);
-  }
-  // Traction-free free surfaces. A particle whose kernel sum sum_j V_j W_ij (itself included) is
-  // below 0.9 lies at a free surface (an interior particle of a lattice has 1 to within a few
-  // per cent; a plane surface particle about 1/2); its outward normal is n = -g / |g|,
-  // g = sum_j V_j grad_i W_ij. The stress that enters the corrected divergence is replaced there
-  // by its projection with no traction on the surface, sigma' = sigma - t n^T - n t^T +
-  // (n . t) n n^T, t = sigma n (so sigma' n = 0): the strong form then sees the boundary
-  // condition sigma . n = 0, without which collocation of div sigma at a free surface is
-  // unstable. Mirror ghosts count as neighbours, so symmetry planes are not surfaces.
-  void free_surface_tractions(const ParticleState<Dim>& s) {
-    const std::size_t n = s.size();
-    const NeighbourList& list = nb_.list();
-    const Domain<Dim>& dom = nb_.domain();
-    surface_ = 0;
-    surface_flag_.assign(n, 0);
-    std::size_t count = 0;
-    const Vec<Dim>* const X = nb_.positions(s);
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : count)
-    for (std::size_t i = 0; i < n; ++i) {
-      double w = f_.V[i] * K::W(0.0, f_.h[i]);
-      Vec<Dim> g = Vec<Dim>::Zero();
-      for (const Index j : list.row(i)) {
-        const Vec<Dim> dx = dom.separation(X[i], X[j]);
-        const double rr = dx.norm();
-        const double hij = 0.5 * (f_.h[i] + f_.h[j]);
-        const double V = f_.V[j];
-        w += V * K::W(rr, hij);
-        g += V * K::gradW(dx, rr, hij);
-      }
-      if (w < 0.9 && g.norm() > 0.0) {
-        const Vec<Dim> nrm = -g.normalized();
-        const Vec<Dim> t = sig_[i] * nrm;
-        sig_[i] += -t * nrm.transpose() - nrm * t.transpose() + nrm.dot(t) * nrm * nrm.transpose();
-        surface_flag_[i] = 1;
-        ++count;
-      }
-    }
-    surface_ = count;
+    if (conservative) surface_ = surface;
   }
 
   // The stress force of the conservative form (see the header), after the operators G_ of all
@@ -328,11 +368,13 @@ class MsphScheme final : public Package<Dim> {
   NeighbourFields<Dim> f_;
   std::vector<Mat<Dim>> sig_, sige_;
   std::vector<Fields> fe_;  // pack(v, sigma) over particles and ghosts
+  std::vector<Eigen::Matrix<double, 1, Dim>> fv_;       // the conservative form's: v
   std::vector<typename System::GradientOperator> G_;  // conservative form: each particle's operator
   FallbackCounts last_counts_;
   std::size_t fell_ = 0, fell_example_ = 0;
   bool traction_free_ = true;
   std::size_t surface_ = 0;
+  static constexpr double surface_kernel_sum = 0.9;  // below it a particle is at a free surface
   std::vector<std::uint8_t> surface_flag_;
 };
 

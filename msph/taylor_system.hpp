@@ -96,8 +96,12 @@ class TaylorSystem {
     Basis::monomials(d * inv_l_, P);
     Basis::template test_functions<Kernel>(d, h, l_, psi);
     psi *= V * inv_volume_;  // V~ psi~
-    K_.noalias() += psi * P.transpose();
-    B_.noalias() += psi * f;
+    // written out: Eigen's outer-product update was an out-of-line call (measured with perf:
+    // 8 % of an MSPH-2 run); column by column, as K_ is stored
+    for (int c = 0; c < N; ++c)
+      for (int m = 0; m < N; ++m) K_(m, c) += psi[m] * P[c];
+    for (int c = 0; c < F; ++c)
+      for (int m = 0; m < N; ++m) B_(m, c) += psi[m] * f[c];
   }
 
   // The gradient rows of a level's solution operator, unscaled (Dim x N): the gradient the level

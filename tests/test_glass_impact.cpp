@@ -8,6 +8,9 @@
 //  - finite, positive front and back spall diameters.
 // The quick scene's wave arrival and incident pressure are reported, not asserted: at this
 // resolution they miss the 2 % and 5 % bounds (README of the case).
+// MSPH (conservative form, orders 1 and 2) to 0.8 us: the same energy bound (that form conserves
+// exactly up to the time integration; the strong form gains 62 % in 0.5 us here) and the same
+// window for the back-surface spall.
 #define BOOST_TEST_MODULE glass_impact
 #include <boost/test/unit_test.hpp>
 
@@ -39,4 +42,25 @@ BOOST_AUTO_TEST_CASE(quick_scene) {
                              << test::json_number(json, "incident_pressure_GPa") << " GPa");
   BOOST_TEST((std::isfinite(Dfs) && Dfs > 0.0));
   BOOST_TEST((std::isfinite(Dbs) && Dbs > 0.0));
+}
+
+BOOST_AUTO_TEST_CASE(quick_scene_msph_conservative) {
+  for (int order : {1, 2}) {
+    const auto dir = test::temp_dir("glass_quick_msph");
+    std::string err;
+    BOOST_REQUIRE_MESSAGE(test::run_msph("run " + test::source_path("verification/glass_impact/quick.toml") +
+                                             " --quiet --threads 1 --set scheme.method=msph --set scheme.msph_form=conservative"
+                                             " --set scheme.order=" + std::to_string(order) +
+                                             " --set simulation.end_time=8e-7 --out " + dir.string(), &err) == 0, err);
+    const std::string json = test::read_text(dir / "summary.json");
+    const double E0 = test::json_number(json, "total_energy_initial_J");
+    const double E1 = test::json_number(json, "total_energy_final_J");
+    const double t_back = test::json_number(json, "back_spall_initiation_us");
+    BOOST_TEST_MESSAGE("MSPH-" << order << ": energy " << E0 << " -> " << E1 << " J, back spall initiation " << t_back
+                               << " us, D_fs " << test::json_number(json, "front_spall_diameter_mm") << " mm");
+    BOOST_TEST(std::abs(E1 / E0 - 1.0) < 0.01);
+    BOOST_TEST(t_back > 2.0e-3 / 6086.0 * 1e6);
+    BOOST_TEST(t_back < 0.8);
+    BOOST_TEST(test::json_number(json, "front_spall_diameter_mm") > 0.0);
+  }
 }

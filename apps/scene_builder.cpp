@@ -402,6 +402,7 @@ std::unique_ptr<Run<Dim>> build_run(Scene& scene, const BuildLimits& limits) {
   md.set("geometry", run->geometry);
   md.set("method", run->method);
   md.set("order", run->order);
+  if (run->method == "msph") md.set("msph_form", msph_form);
   md.set("kernel", run->kernel);
   md.set("integrator", run->integrator);
   md.set("h_over_dx", h_over_dx);

@@ -59,6 +59,15 @@ def rayleigh_speed(K, G, rho):
     return math.sqrt(lo) * cs, cs, cl, nu
 
 
+def method_label(run_dir):
+    """classic, or MSPH-k with its form (strong: Zhang & Batra's; conservative: msph/msph_scheme.hpp),
+    from the run's resolved scene."""
+    sch = msph_results.read_scene(run_dir).get("scheme", {})
+    if sch.get("method") != "msph":
+        return "classic"
+    return f"MSPH-{sch.get('order')} {sch.get('msph_form', 'strong')}"
+
+
 def fmt(v, spec=".3g"):
     if v is None or (isinstance(v, float) and not math.isfinite(v)):
         return "-"
@@ -94,13 +103,13 @@ def main():
     S = {n: msph_results.read_summary(d) for n, d in runs.items()}
 
     L += ["## Table 3 (paper at 30 us)", "",
-          "| run | end time us | particles | dt_min ns | D_fs mm | D_bs mm | D_c mm | perforated | paper D_fs / D_bs / D_c | errors |",
-          "|---|---|---|---|---|---|---|---|---|---|"]
+          "| run | method | end time us | particles | dt_min ns | D_fs mm | D_bs mm | D_c mm | perforated | paper D_fs / D_bs / D_c | errors |",
+          "|---|---|---|---|---|---|---|---|---|---|---|"]
     for n, s in S.items():
         p = TABLE3.get(n)
         dfs, dbs, dc = s.get("front_spall_diameter_mm"), s.get("back_spall_diameter_mm"), s.get("hole_diameter_mm")
         errs = " / ".join(pct(x, y) for x, y in zip((dfs, dbs, dc), p[2:])) if p else "-"
-        L.append(f"| {n} | {fmt(s.get('end_time_s', 0) * 1e6)} | {s.get('particles')} | {fmt(s.get('dt_min_s', 0) * 1e9)} | "
+        L.append(f"| {n} | {method_label(runs[n])} | {fmt(s.get('end_time_s', 0) * 1e6)} | {s.get('particles')} | {fmt(s.get('dt_min_s', 0) * 1e9)} | "
                  f"{fmt(dfs)} | {fmt(dbs)} | {fmt(dc)} | {s.get('perforated')} | "
                  f"{'%s / %s / %s' % p[2:] if p else '-'} | {errs} |")
     L += ["", "## Table 4 (paper: front 2 lines, initiation 1.1 us, spalled radius ~2.06 mm; back 4 lines, 0.4 us, ~2.7 mm)", "",

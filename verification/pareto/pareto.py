@@ -112,8 +112,12 @@ def glass_impact(out):
     ref = ref_rows[0]
     fs0, bs0 = num(ref, "front_spall_diameter_mm"), num(ref, "back_spall_diameter_mm")
     pts = []
-    for row in read_sweep(os.path.join(out, "glass_impact", "sweep.csv")):
-        p = base_point(row, os.path.join(out, "glass_impact"))
+    rows = [(row, "glass_impact", "") for row in read_sweep(os.path.join(out, "glass_impact", "sweep.csv"))]
+    rows += [(row, "glass_impact_conservative", " cons.")
+             for row in read_sweep(os.path.join(out, "glass_impact_conservative", "sweep.csv"))]
+    for row, sweep, suffix in rows:
+        p = base_point(row, os.path.join(out, sweep))
+        p["method"] += suffix
         fs, bs = num(row, "front_spall_diameter_mm"), num(row, "back_spall_diameter_mm")
         e0, e1 = num(row, "total_energy_initial_J"), num(row, "total_energy_final_J")
         if e0 and e1 is not None:
@@ -170,7 +174,7 @@ def plot(problems, path):
     fig, axes = plt.subplots(1, len(problems), figsize=(5.2 * len(problems), 4.6))
     if len(problems) == 1:
         axes = [axes]
-    marker = {"classic": "o", "MSPH-1": "s", "MSPH-2": "^"}
+    marker = {"classic": "o", "MSPH-1": "s", "MSPH-2": "^", "MSPH-1 cons.": "D", "MSPH-2 cons.": "v"}
     kernels = sorted({p["kernel"] for _, pts in problems for p in pts})
     colour = {k: plt.cm.tab10(i % 10) for i, k in enumerate(kernels)}
     for ax, (name, pts) in zip(axes, problems):
@@ -185,7 +189,8 @@ def plot(problems, path):
         ax.set_xlabel("wall time, s (1 thread)")
         ax.set_ylabel("relative error")
         ax.grid(True, which="both", lw=0.3)
-    handles = [plt.Line2D([], [], ls="", marker=m, color="k", mfc="none", label=k) for k, m in marker.items()]
+    used = {p["method"] for _, pts in problems for p in pts}
+    handles = [plt.Line2D([], [], ls="", marker=m, color="k", mfc="none", label=k) for k, m in marker.items() if k in used]
     handles += [plt.Line2D([], [], ls="", marker="o", color=c, label=k) for k, c in colour.items()]
     fig.legend(handles=handles, loc="lower center", ncol=6, fontsize=8, frameon=False)
     fig.suptitle("error against cost; filled: Pareto-optimal, dashed: the front", fontsize=10)

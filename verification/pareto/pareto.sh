@@ -43,6 +43,13 @@ for p in $problems; do
         --vary "scheme.kernel=cubic_spline,wendland_c2" --vary "$methods" \
         --vary "bodies.0.spacing:bodies.1.spacing:measurements.0.spacing=3.0e-5:6.0e-5:6.0e-5,2.0e-5:4.0e-5:4.0e-5,1.5e-5:3.0e-5:3.0e-5" \
         --report front_spall_diameter_mm --report back_spall_diameter_mm || true
+      # MSPH in its conservative form (scheme.msph_form; the strong form's points above are all
+      # stopped by the energy guard): its own sweep, so that the points above are not rerun
+      "$msph" sweep verification/glass_impact/quick.toml --out "$out/glass_impact_conservative" "${common[@]}" "${g[@]}" \
+        --set scheme.msph_form=conservative --vary "scheme.kernel=cubic_spline,wendland_c2" \
+        --vary "scheme.method:scheme.order=msph:1,msph:2" \
+        --vary "bodies.0.spacing:bodies.1.spacing:measurements.0.spacing=3.0e-5:6.0e-5:6.0e-5,2.0e-5:4.0e-5:4.0e-5,1.5e-5:3.0e-5:3.0e-5" \
+        --report front_spall_diameter_mm --report back_spall_diameter_mm || true
       "$msph" sweep verification/glass_impact/quick.toml --out "$out/glass_impact_reference" "${common[@]}" "${g[@]}" \
         --vary "bodies.0.spacing:bodies.1.spacing:measurements.0.spacing=1.0e-5:2.0e-5:2.0e-5" \
         --report front_spall_diameter_mm --report back_spall_diameter_mm || true ;;

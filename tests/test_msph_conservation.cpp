@@ -3,8 +3,8 @@
 // respect to the velocities, so the semi-discrete equations conserve the total energy and the
 // linear momentum exactly. Checked on an elastic impact of two blocks of different sizes, one
 // moving obliquely, without artificial viscosity (whose leapfrog lag is O(dt), see
-// test_elastic_wave.cpp), in plane strain and in the axisymmetric mode (a cylinder on a plate:
-// z momentum), at MSPH orders 1 and 2:
+// test_elastic_wave.cpp), in plane strain, in the axisymmetric mode (a cylinder on a plate:
+// z momentum) and in 3D, at MSPH orders 1 and 2:
 //   momentum  the change is round-off: below 1e-12 of the initial momentum (the pair forces are
 //             opposite term by term; the strong form loses 2.5 % here in 0.3 us);
 //   energy    what is left is the leapfrog's O(dt^2) error: it must fall by more than 3 when
@@ -81,10 +81,31 @@ spacing = 5.0e-5
 velocity = [0.0, 0.0]
 )";
 
+// 3D: a 0.5 mm cube at (20, 5, -3) m/s against a 0.6 x 0.6 x 0.7 mm block, offset in y and z
+// (to 0.2 us: the contact and a wave transit of the cube)
+const std::string kThreeD = R"(
+[[bodies]]
+name = "striker"
+material = "glass"
+shape = "box"
+lower = [0.0, 0.0, 0.0]
+upper = [5.0e-4, 5.0e-4, 5.0e-4]
+spacing = 5.0e-5
+velocity = [20.0, 5.0, -3.0]
+[[bodies]]
+name = "target"
+material = "glass"
+shape = "box"
+lower = [5.0e-4, -2.0e-4, -1.0e-4]
+upper = [1.1e-3, 4.0e-4, 6.0e-4]
+spacing = 5.0e-5
+velocity = [0.0, 0.0, 0.0]
+)";
+
 struct Balance {
   double energy_error = 0.0;  // max over the samples of |E / E0 - 1|
-  double momentum_change[2] = {0.0, 0.0};
-  double momentum0[2] = {0.0, 0.0};
+  double momentum_change[3] = {0.0, 0.0, 0.0};
+  double momentum0[3] = {0.0, 0.0, 0.0};
 };
 
 std::vector<std::string> split(const std::string& line) {
@@ -103,31 +124,36 @@ Balance run(const std::string& geometry, const std::string& bodies, int order, d
   std::string err;
   BOOST_REQUIRE_MESSAGE(test::run_msph("run " + (dir / "scene.toml").string() + " --quiet --out " + (dir / "o").string() +
                                            " --set scheme.order=" + std::to_string(order) +
-                                           " --set scheme.cfl=" + std::to_string(cfl), &err) == 0, err);
+                                           " --set scheme.cfl=" + std::to_string(cfl) +
+                                           (geometry == "3d" ? " --set simulation.end_time=2e-7" : ""), &err) == 0, err);
   std::stringstream csv(test::read_text(dir / "o" / "series.csv"));
   std::string line;
   std::getline(csv, line);
   const std::vector<std::string> head = split(line);
-  int e = -1, px = -1, py = -1;
+  int e = -1, pk[3] = {-1, -1, -1};
+  const int dims = geometry == "3d" ? 3 : 2;
   for (int k = 0; k < int(head.size()); ++k) {
     if (head[k] == "total_energy") e = k;
-    if (head[k] == "momentum_x") px = k;
-    if (head[k] == "momentum_y") py = k;
+    for (int a = 0; a < dims; ++a)
+      if (head[k] == std::string("momentum_") + "xyz"[a]) pk[a] = k;
   }
-  BOOST_REQUIRE(e >= 0 && px >= 0 && py >= 0);
+  BOOST_REQUIRE(e >= 0);
+  for (int a = 0; a < dims; ++a) BOOST_REQUIRE(pk[a] >= 0);
   Balance b;
   double E0 = 0.0;
   bool first = true;
   while (std::getline(csv, line)) {
     const std::vector<std::string> c = split(line);
-    const double E = std::stod(c[e]), p[2] = {std::stod(c[px]), std::stod(c[py])};
+    const double E = std::stod(c[e]);
+    double p[3] = {0.0, 0.0, 0.0};
+    for (int a = 0; a < dims; ++a) p[a] = std::stod(c[pk[a]]);
     if (first) {
       E0 = E;
-      b.momentum0[0] = p[0], b.momentum0[1] = p[1];
+      for (int a = 0; a < 3; ++a) b.momentum0[a] = p[a];
       first = false;
     }
     b.energy_error = std::max(b.energy_error, std::abs(E / E0 - 1.0));
-    for (int a = 0; a < 2; ++a) b.momentum_change[a] = p[a] - b.momentum0[a];
+    for (int a = 0; a < 3; ++a) b.momentum_change[a] = p[a] - b.momentum0[a];
   }
   BOOST_REQUIRE(!first);
   return b;
@@ -157,6 +183,19 @@ BOOST_AUTO_TEST_CASE(axisymmetric_impact) {
                                             << fine.momentum_change[1]);
     const double pz0 = std::abs(fine.momentum0[1]);
     for (const Balance* b : {&coarse, &fine}) BOOST_TEST(std::abs(b->momentum_change[1]) < 1e-12 * pz0);
+    BOOST_TEST(coarse.energy_error / fine.energy_error > 3.0);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(three_d_impact) {
+  for (int order : {1, 2}) {
+    const Balance coarse = run("3d", kThreeD, order, 0.4), fine = run("3d", kThreeD, order, 0.2);
+    BOOST_TEST_MESSAGE("3D MSPH-" << order << ": energy error " << coarse.energy_error << " (cfl 0.4), "
+                                  << fine.energy_error << " (cfl 0.2)");
+    const double p0 = std::sqrt(fine.momentum0[0] * fine.momentum0[0] + fine.momentum0[1] * fine.momentum0[1] +
+                                fine.momentum0[2] * fine.momentum0[2]);
+    for (const Balance* b : {&coarse, &fine})
+      for (int a = 0; a < 3; ++a) BOOST_TEST(std::abs(b->momentum_change[a]) < 1e-12 * p0);
     BOOST_TEST(coarse.energy_error / fine.energy_error > 3.0);
   }
 }

@@ -192,6 +192,13 @@ BOOST_AUTO_TEST_CASE(msph_same_bits_on_one_and_two_threads) {
                                          "--set simulation.end_time=2e-5 --set output.snapshot_interval=4e-6");
 }
 
+// the conservative form's second pass over the pairs (its operators of ghosts through mirrors)
+BOOST_AUTO_TEST_CASE(msph_conservative_same_bits_on_one_and_two_threads) {
+  same_bits_for_any_thread_count("msph_conservative",
+                                 "--set scheme.method=msph --set scheme.order=2 --set scheme.msph_form=conservative "
+                                 "--set bodies.0.spacing=5.08e-4 --set simulation.end_time=2e-5 --set output.snapshot_interval=4e-6");
+}
+
 // Candidate lists with a skin (core/neighbour_search.hpp) are filtered exactly every
 // evaluation, so they change the cost, never the result: the Taylor bar (a wall, the axis, a
 // particle reorder every 50 steps) with skin 0.3 ends with the same bits as without; and with

@@ -103,15 +103,20 @@ def main():
     S = {n: msph_results.read_summary(d) for n, d in runs.items()}
 
     L += ["## Table 3 (paper at 30 us)", "",
-          "| run | method | end time us | particles | dt_min ns | D_fs mm | D_bs mm | D_c mm | perforated | paper D_fs / D_bs / D_c | errors |",
-          "|---|---|---|---|---|---|---|---|---|---|---|"]
+          "D_fs, D_bs: the surface layers' particles spalled by the 150 MPa hydrostatic tension; \"with D = 1\": "
+          "spalled or fully damaged (JH-2), the other reading of the paper's \"spalled\" (AUTODYN's material "
+          "status; verification/glass_impact/README.md). Runs without the second measure show \"-\".", "",
+          "| run | method | end time us | particles | dt_min ns | D_fs mm | D_bs mm | D_c mm | perforated | paper D_fs / D_bs / D_c | errors | D_fs / D_bs with D = 1 mm | errors |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for n, s in S.items():
         p = TABLE3.get(n)
         dfs, dbs, dc = s.get("front_spall_diameter_mm"), s.get("back_spall_diameter_mm"), s.get("hole_diameter_mm")
         errs = " / ".join(pct(x, y) for x, y in zip((dfs, dbs, dc), p[2:])) if p else "-"
+        ffs, fbs = s.get("front_failed_diameter_mm"), s.get("back_failed_diameter_mm")
+        ferrs = " / ".join(pct(x, y) for x, y in zip((ffs, fbs), p[2:4])) if p else "-"
         L.append(f"| {n} | {method_label(runs[n])} | {fmt(s.get('end_time_s', 0) * 1e6)} | {s.get('particles')} | {fmt(s.get('dt_min_s', 0) * 1e9)} | "
                  f"{fmt(dfs)} | {fmt(dbs)} | {fmt(dc)} | {s.get('perforated')} | "
-                 f"{'%s / %s / %s' % p[2:] if p else '-'} | {errs} |")
+                 f"{'%s / %s / %s' % p[2:] if p else '-'} | {errs} | {fmt(ffs)} / {fmt(fbs)} | {ferrs} |")
     L += ["", "## Table 4 (paper: front 2 lines, initiation 1.1 us, spalled radius ~2.06 mm; back 4 lines, 0.4 us, ~2.7 mm)", "",
           "| run | front lines | front initiation us | front spalled radius mm | back lines | back initiation us | back spalled radius mm | line radii front / back mm |",
           "|---|---|---|---|---|---|---|---|"]

@@ -20,6 +20,12 @@
 //                            such a gap too (a crater past the mid-plane is not a hole); otherwise
 //                            D_c is null. Debris carried into the tunnel lies inside the gap.
 //   front/back_spall_initiation_us  the first time a particle of the layer spalled.
+//   front/back_failed_diameter_mm   the same as D_fs / D_bs with "spalled" widened to "spalled
+//                            or fully damaged" (JH-2 damage D = 1), from the final state: the
+//                            paper's figures show three classes, elastic, plastic and
+//                            "spalled" (AUTODYN's material status), and do not say whether
+//                            its "spalled" includes material failed by damage; both readings
+//                            are reported (verification/glass_impact/README.md).
 // Table 4 and section 3.3 of the paper (the spalled region and the radial spall lines on each
 // surface): walking a surface layer outward in r0, the spalled particles form runs (a run ends
 // where two spalled particles are more than 1.5 spacings apart in r0: one intact particle
@@ -107,7 +113,8 @@ class SpallZoneMeasurement final : public Measurement<Dim> {
     if (!last_) return;
     const ParticleState<Dim>& s = *last_;
     auto it = s.internal.find("failed");
-    double front_r = 0.0, back_r = 0.0;
+    auto dm = s.internal.find("damage");
+    double front_r = 0.0, back_r = 0.0, front_rd = 0.0, back_rd = 0.0;
     std::vector<double> mid;   // current r of the mid-plane layers still within the thickness
     std::vector<double> rear;  // current r of the back layer
     for (std::size_t i = 0; i < s.size(); ++i) {
@@ -117,6 +124,11 @@ class SpallZoneMeasurement final : public Measurement<Dim> {
         if (front(s, i)) front_r = std::max(front_r, s.x0[i][0]);
         if (back(s, i)) back_r = std::max(back_r, s.x0[i][0]);
       }
+      const bool broken = failed || (dm != s.internal.end() && dm->second[i] >= 1.0);
+      if (broken && s.x0[i][0] < window_) {
+        if (front(s, i)) front_rd = std::max(front_rd, s.x0[i][0]);
+        if (back(s, i)) back_rd = std::max(back_rd, s.x0[i][0]);
+      }
       if (std::abs(s.x0[i][Dim - 1] + 0.5 * H_) < dx_ && s.x[i][Dim - 1] <= 0.0 && s.x[i][Dim - 1] >= -H_)
         mid.push_back(s.x[i][0]);
       if (back(s, i)) rear.push_back(s.x[i][0]);
@@ -124,6 +136,8 @@ class SpallZoneMeasurement final : public Measurement<Dim> {
     const double hole = tunnel_radius(rear) > 0.0 ? tunnel_radius(mid) : 0.0;
     j.set("front_spall_diameter_mm", 2.0 * front_r * 1e3);
     j.set("back_spall_diameter_mm", 2.0 * back_r * 1e3);
+    j.set("front_failed_diameter_mm", 2.0 * front_rd * 1e3);
+    j.set("back_failed_diameter_mm", 2.0 * back_rd * 1e3);
     j.set("perforated", hole > 0.0);
     j.set("hole_diameter_mm", hole > 0.0 ? 2.0 * hole * 1e3 : std::nan(""));
     j.set("front_spall_initiation_us", front_t_ * 1e6);

@@ -41,12 +41,11 @@
 // stays: MSPH-2's free-surface particles use order 1 (measured on the quick glass scene: with
 // order 2 there the back surface of the plate first spalls at 3.0 us instead of 0.49 us; classic
 // SPH 0.47 us, the paper about 0.4 us). The velocity gradient, continuity and energy equations
-// are those of the strong form.
+// are those of the strong form; the Taylor systems carry the velocity only (F = Dim).
 // The viscosity's pair terms take the classic scheme's ring weight (r_i + |r_j|) / (2 r_i) in
 // the axisymmetric mode, so that they conserve as well. Cost: a second pass over the pairs.
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 #include "classic_sph/classic_sph_options.hpp"
@@ -54,6 +53,7 @@
 #include "core/neighbour_search.hpp"
 #include "core/package.hpp"
 #include "kernels/kernel.hpp"
+#include "msph/conservative_stress_force.hpp"
 #include "msph/fallback_counts.hpp"
 #include "msph/taylor_system.hpp"
 
@@ -94,7 +94,7 @@ class MsphScheme final : public Package<Dim> {
 #pragma omp parallel for schedule(static)
       for (std::size_t j = 0; j < fv_.size(); ++j) fv_[j] = f_.v[j].transpose();
       particle_rates<Dim>(s, r, fv_);
-      add_conservative_stress_force(s, r);
+      add_conservative_stress_force<System>(nb_, f_, G_, sige_, opt_.axisymmetric, s, r);
     } else {
       // the fields of every particle and ghost packed once (each is read by all its neighbours)
       fe_.resize(sige_.size());
@@ -296,63 +296,6 @@ class MsphScheme final : public Package<Dim> {
     fell_ = fell;
     fell_example_ = fell_example;
     if (conservative) surface_ = surface;
-  }
-
-  // The stress force of the conservative form (see the header), after the operators G_ of all
-  // particles are known:
-  //   dv_i/dt += sigma_i (sum_j w_ij) / rho_i - sum_j (V_j / m_i) sigma_j w_ji
-  // with V_j / m_i = V_j / mu_i in plane geometry and 2 pi |r_j| V_j / m_i (the ring volume of j
-  // over the ring mass of i; V_j is its area) in the axisymmetric mode. w_ij = G_i psi(d) V_j,
-  // d = x_j - x_i; w_ji = R G_p psi(R (x_i - x_j)) V_i, for a ghost j of particle p mirrored by
-  // the sign flips R (R = I, p = j for a real j): its source's operator at the mirror image of i.
-  // One psi serves both: psi_m(-R d) = s_m psi_m(d), s = +1 for the value, -R_a for the gradient
-  // entry a, R_a R_b for the second derivative ab.
-  void add_conservative_stress_force(const ParticleState<Dim>& s, Rates<Dim>& r) const {
-    using Basis = typename System::Basis;
-    const std::size_t n = s.size();
-    const NeighbourList& list = nb_.list();
-    const Domain<Dim>& dom = nb_.domain();
-    const Vec<Dim>* const X = nb_.positions(s);
-    const std::vector<double>& h_e = f_.h;
-    const std::vector<double>& V_e = f_.V;
-    const std::vector<MirrorPlane>& planes = nb_.planes();
-    const bool axi = opt_.axisymmetric;
-    const auto signs = [](const Vec<Dim>& R) {  // s for the flips R
-      typename Basis::Vector sg;
-      sg[0] = 1.0;
-      for (int a = 0; a < Dim; ++a) sg[1 + a] = -R[a];
-      if constexpr (Order == 2) {
-        for (int a = 0; a < Dim; ++a)
-          for (int b = a; b < Dim; ++b) sg[Basis::index(a, b)] = R[a] * R[b];
-      }
-      return sg;
-    };
-    const typename Basis::Vector real_signs = signs(Vec<Dim>::Ones());
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < n; ++i) {
-      const double hi = h_e[i];
-      Vec<Dim> wsum = Vec<Dim>::Zero(), f = Vec<Dim>::Zero();
-      typename Basis::Vector psi;
-      for (const Index j : list.row(i)) {
-        const Vec<Dim> d = -dom.separation(X[i], X[j]);  // x_j - x_i
-        System::test_functions(d, 0.5 * (hi + h_e[j]), psi);
-        wsum += System::weight(G_[i], psi, V_e[j]);
-        Vec<Dim> wji;
-        if (j < n) {
-          wji = System::weight(G_[j], real_signs.cwiseProduct(psi), V_e[i]);
-        } else {
-          Vec<Dim> R = Vec<Dim>::Ones();
-          const std::uint32_t mask = nb_.ghost_planes(j - n);
-          for (std::size_t k = 0; k < planes.size(); ++k)
-            if (mask & (1u << k)) R[planes[k].axis] = -R[planes[k].axis];
-          wji = R.cwiseProduct(System::weight(G_[nb_.ghost_source(j - n)], signs(R).cwiseProduct(psi), V_e[i]));
-        }
-        const double Vj = axi ? std::abs(X[j][0]) * V_e[j] : V_e[j];
-        f -= Vj * (sige_[j] * wji);
-      }
-      const double inv_m = axi ? 2.0 * std::numbers::pi / s.m[i] : 1.0 / f_.mu[i];
-      r.dv[i] += sige_[i] * wsum / s.rho[i] + inv_m * f;
-    }
   }
 
   static Fields pack(const Vec<Dim>& v, const Mat<Dim>& sig) {

@@ -1,0 +1,81 @@
+#pragma once
+// The stress force of the conservative MSPH form (scheme.msph_form = "conservative"; the form and
+// its conservation properties are derived in msph/msph_scheme.hpp's header, after Bonet & Lok
+// 1999, Comput. Methods Appl. Mech. Engrg. 180:97). With every particle's gradient operator G
+// known (TaylorSystem::GradientOperator, w_ij = G_i psi(x_j - x_i, h_ij) V_j), the second pass
+// over the pairs adds
+//   dv_i/dt += sigma_i (sum_j w_ij) / rho_i - sum_j (V_j / m_i) sigma_j w_ji
+// with V_j / m_i = V_j / mu_i in plane geometry and 2 pi |r_j| V_j / m_i (the ring volume of j
+// over the ring mass of i; V_j is its area) in the axisymmetric mode. For a ghost j of particle p
+// mirrored by the sign flips R (R = I, p = j for a real j), w_ji = R G_p psi(R (x_i - x_j)) V_i:
+// its source's operator at the mirror image of i. One psi serves both weights of a pair:
+// psi_m(-R d) = s_m psi_m(d), s = +1 for the value, -R_a for the gradient entry a and R_a R_b for
+// the second derivative ab. A gather over each particle's row: thread-parallel, and the same bits
+// on any number of threads.
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <vector>
+
+#include "core/neighbour_fields.hpp"
+#include "core/neighbour_search.hpp"
+#include "core/particle_state.hpp"
+#include "core/types.hpp"
+
+namespace msph {
+
+// Sys: the TaylorSystem whose operators G holds (one per real particle); sige: the in-plane
+// stress sigma over particles and ghosts; f: the extended masses, smoothing lengths and volumes
+// of the evaluation.
+template <class Sys, int Dim>
+void add_conservative_stress_force(const NeighbourSearch<Dim>& nb, const NeighbourFields<Dim>& f,
+                                   const std::vector<typename Sys::GradientOperator>& G,
+                                   const std::vector<Mat<Dim>>& sige, bool axisymmetric,
+                                   const ParticleState<Dim>& s, Rates<Dim>& r) {
+  using Basis = typename Sys::Basis;
+  const std::size_t n = s.size();
+  const NeighbourList& list = nb.list();
+  const Domain<Dim>& dom = nb.domain();
+  const Vec<Dim>* const X = nb.positions(s);
+  const std::vector<double>& h_e = f.h;
+  const std::vector<double>& V_e = f.V;
+  const std::vector<MirrorPlane>& planes = nb.planes();
+  const auto signs = [](const Vec<Dim>& R) {  // s for the flips R
+    typename Basis::Vector sg;
+    sg[0] = 1.0;
+    for (int a = 0; a < Dim; ++a) sg[1 + a] = -R[a];
+    if constexpr (Basis::second_order_size > 0) {
+      for (int a = 0; a < Dim; ++a)
+        for (int b = a; b < Dim; ++b) sg[Basis::index(a, b)] = R[a] * R[b];
+    }
+    return sg;
+  };
+  const typename Basis::Vector real_signs = signs(Vec<Dim>::Ones());
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double hi = h_e[i];
+    Vec<Dim> wsum = Vec<Dim>::Zero(), force = Vec<Dim>::Zero();
+    typename Basis::Vector psi;
+    for (const Index j : list.row(i)) {
+      const Vec<Dim> d = -dom.separation(X[i], X[j]);  // x_j - x_i
+      Sys::test_functions(d, 0.5 * (hi + h_e[j]), psi);
+      wsum += Sys::weight(G[i], psi, V_e[j]);
+      Vec<Dim> wji;
+      if (j < n) {
+        wji = Sys::weight(G[j], real_signs.cwiseProduct(psi), V_e[i]);
+      } else {
+        Vec<Dim> R = Vec<Dim>::Ones();
+        const std::uint32_t mask = nb.ghost_planes(j - n);
+        for (std::size_t k = 0; k < planes.size(); ++k)
+          if (mask & (1u << k)) R[planes[k].axis] = -R[planes[k].axis];
+        wji = R.cwiseProduct(Sys::weight(G[nb.ghost_source(j - n)], signs(R).cwiseProduct(psi), V_e[i]));
+      }
+      const double Vj = axisymmetric ? std::abs(X[j][0]) * V_e[j] : V_e[j];
+      force -= Vj * (sige[j] * wji);
+    }
+    const double inv_m = axisymmetric ? 2.0 * std::numbers::pi / s.m[i] : 1.0 / f.mu[i];
+    r.dv[i] += sige[i] * wsum / s.rho[i] + inv_m * force;
+  }
+}
+
+}  // namespace msph

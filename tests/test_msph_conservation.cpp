@@ -6,7 +6,8 @@
 // test_elastic_wave.cpp), in plane strain, in the axisymmetric mode (a cylinder on a plate:
 // z momentum) and in 3D, at MSPH orders 1 and 2:
 //   momentum  the change is round-off: below 1e-12 of the initial momentum (the pair forces are
-//             opposite term by term; the strong form loses 2.5 % here in 0.3 us);
+//             opposite term by term; the strong form changes one component by 2.4 % here in
+//             0.3 us);
 //   energy    what is left is the leapfrog's O(dt^2) error: it must fall by more than 3 when
 //             the CFL factor halves (the strong form gains 8 % (plane) and 22 % (axisymmetric)
 //             in the same 0.3 us, whatever the step).

@@ -129,7 +129,7 @@ class ClassicSphScheme final : public Package<Dim> {
         Vec<Dim> AgW = A * gW - pij * gW;
         if (opt_.axisymmetric) {
           const double rj = std::abs(nb_.position(s, j)[0]);
-          AgW *= 0.5 * (ri + rj) / ri;
+          AgW *= ring_pair_weight(ri, rj);
           b_r += (mj / rho[j]) * (rj - ri) * gW[0];
         }
         dv += mj * AgW;

@@ -11,6 +11,12 @@
 
 namespace msph {
 
+// The axisymmetric pair weight w_ij = (r_i + |r_j|) / (2 r_i) (classic_sph/classic_sph_scheme.hpp's
+// header): with the ring masses m_i = 2 pi r_i mu_i, m_i w_ij mu_j is symmetric in i and j, so a
+// pair term weighted by it acts on rings i and j with opposite forces. rj = |r_j| (a ghost across
+// the axis is the ring of its real particle); r_i the particle's current r, the r of its mu_i.
+inline double ring_pair_weight(double ri, double rj) { return 0.5 * (ri + rj) / ri; }
+
 template <int Dim>
 struct NeighbourFields {
   std::vector<double> mu, h, rho, cs, V;  // over particles and ghosts; V = mu / rho, the volume

@@ -90,17 +90,14 @@ class MsphScheme final : public Package<Dim> {
     if (conservative) {
       // the Taylor systems only need the velocity (the stress enters through the operators)
       G_.resize(n);
-      fv_.resize(sige_.size());
-#pragma omp parallel for schedule(static)
-      for (std::size_t j = 0; j < fv_.size(); ++j) fv_[j] = f_.v[j].transpose();
-      particle_rates<Dim>(s, r, fv_);
+      particle_rates<Dim>(s, r, [this](std::size_t j) { return Eigen::Matrix<double, 1, Dim>(f_.v[j].transpose()); });
       add_conservative_stress_force<System>(nb_, f_, G_, sige_, opt_.axisymmetric, s, r);
     } else {
       // the fields of every particle and ghost packed once (each is read by all its neighbours)
       fe_.resize(sige_.size());
 #pragma omp parallel for schedule(static)
       for (std::size_t j = 0; j < fe_.size(); ++j) fe_[j] = pack(f_.v[j], sige_[j]);
-      particle_rates<F>(s, r, fe_);
+      particle_rates<F>(s, r, [this](std::size_t j) -> const Fields& { return fe_[j]; });
     }
   }
 
@@ -164,12 +161,12 @@ class MsphScheme final : public Package<Dim> {
     surface_ = count;
   }
 
-  // The Taylor systems of every particle, solved for the NF packed fields fe (F: velocity and
-  // stress, the strong form; Dim: velocity only, the conservative form, which keeps each
-  // particle's gradient operator in G_), and the rates that follow from them; the artificial
-  // viscosity on the same pass over the pairs.
-  template <int NF>
-  void particle_rates(ParticleState<Dim>& s, Rates<Dim>& r, const std::vector<Eigen::Matrix<double, 1, NF>>& fe) {
+  // The Taylor systems of every particle, solved for the NF fields fe(j) of particle or ghost j
+  // (F: velocity and stress packed, the strong form; Dim: velocity only, the conservative form,
+  // which keeps each particle's gradient operator in G_), and the rates that follow from them;
+  // the artificial viscosity on the same pass over the pairs.
+  template <int NF, class FieldsOf>
+  void particle_rates(ParticleState<Dim>& s, Rates<Dim>& r, FieldsOf fe) {
     using Sys = TaylorSystem<Shape, Order, Dim, NF>;
     using PackedFields = typename Sys::Fields;
     const std::size_t n = s.size();
@@ -184,6 +181,7 @@ class MsphScheme final : public Package<Dim> {
     const std::vector<double>& V_e = f_.V;
     const Vec<Dim>* const X = nb_.positions(s);
     const bool conservative = NF == Dim;
+    const bool ring_weight = conservative && opt_.axisymmetric;  // see the header
     FallbackCounts counts;
     std::size_t fell = 0, fell_example = n;  // fell below the level asked for (guarded runs)
     std::size_t surface = 0;                 // the conservative form's surface count
@@ -193,9 +191,7 @@ class MsphScheme final : public Package<Dim> {
       std::size_t local_fell = 0, local_example = n, local_surface = 0;
 #pragma omp for schedule(dynamic, 256)
       for (std::size_t i = 0; i < n; ++i) {
-        const PackedFields fi = fe[i];
-        const bool ring_weight = conservative && opt_.axisymmetric;  // see the header
-        const double ri = std::max(X[i][0], 1e-3 * h_e[i]);
+        const PackedFields fi = fe(i);
         Sys sys;
         sys.reset(h_e[i]);
         sys.add(Vec<Dim>::Zero(), V_e[i], h_e[i], PackedFields::Zero());
@@ -204,14 +200,14 @@ class MsphScheme final : public Package<Dim> {
         for (const Index j : list.row(i)) {
           const Vec<Dim> dx = dom.separation(X[i], X[j]);  // x_i - x_j
           const double hij = 0.5 * (h_e[i] + h_e[j]);
-          sys.add(-dx, V_e[j], hij, fe[j] - fi);
+          sys.add(-dx, V_e[j], hij, fe(j) - fi);
           const Vec<Dim> vij = v_e[i] - v_e[j];
           const double vx = vij.dot(dx);
           if (vx < 0.0) {
             const double r2 = dx.squaredNorm();
             const double pij = opt_.viscosity.pi(vx, r2, hij, 0.5 * (cs_e[i] + cs_e[j]), 0.5 * (rho_e[i] + rho_e[j]));
             const Vec<Dim> gW = K::gradW(dx, std::sqrt(r2), hij);
-            const double mw = ring_weight ? mu_e[j] * (ri + std::abs(X[j][0])) / (2.0 * ri) : mu_e[j];
+            const double mw = ring_weight ? mu_e[j] * ring_pair_weight(X[i][0], std::abs(X[j][0])) : mu_e[j];
             dv_visc -= mw * pij * gW;
             de_visc += 0.5 * mw * pij * vij.dot(gW);
           }
@@ -311,7 +307,6 @@ class MsphScheme final : public Package<Dim> {
   NeighbourFields<Dim> f_;
   std::vector<Mat<Dim>> sig_, sige_;
   std::vector<Fields> fe_;  // pack(v, sigma) over particles and ghosts
-  std::vector<Eigen::Matrix<double, 1, Dim>> fv_;       // the conservative form's: v
   std::vector<typename System::GradientOperator> G_;  // conservative form: each particle's operator
   FallbackCounts last_counts_;
   std::size_t fell_ = 0, fell_example_ = 0;

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "test_support.hpp"
@@ -41,67 +42,35 @@ strength = { type = "elastic", shear_modulus = 27.9e9 }
 series_interval = 0.0
 )";
 
+// A moving box ("striker", velocity v) and a box at rest ("target") of the glass, 50 um particles;
+// corners and velocity as TOML arrays.
+std::string striker_and_target(const std::string& striker_lower, const std::string& striker_upper,
+                               const std::string& v, const std::string& target_lower,
+                               const std::string& target_upper) {
+  std::string out;
+  for (const auto& [name, lower, upper, velocity] :
+       {std::tuple{"striker", striker_lower, striker_upper, v},
+        std::tuple{"target", target_lower, target_upper, std::string()}}) {
+    out += std::string("[[bodies]]\nname = \"") + name + "\"\nmaterial = \"glass\"\nshape = \"box\"\nlower = " +
+           lower + "\nupper = " + upper + "\nspacing = 5.0e-5\n";
+    if (!velocity.empty()) out += "velocity = " + velocity + "\n";
+  }
+  return out;
+}
+
 // plane strain: a 1 mm square striker at (20, 5) m/s against a 1.5 x 1.1 mm block, offset so
 // that the contact is not symmetric
-const std::string kPlane = R"(
-[[bodies]]
-name = "striker"
-material = "glass"
-shape = "box"
-lower = [0.0, 0.0]
-upper = [1.0e-3, 1.0e-3]
-spacing = 5.0e-5
-velocity = [20.0, 5.0]
-[[bodies]]
-name = "target"
-material = "glass"
-shape = "box"
-lower = [1.0e-3, -3.0e-4]
-upper = [2.5e-3, 8.0e-4]
-spacing = 5.0e-5
-velocity = [0.0, 0.0]
-)";
+const std::string kPlane =
+    striker_and_target("[0.0, 0.0]", "[1.0e-3, 1.0e-3]", "[20.0, 5.0]", "[1.0e-3, -3.0e-4]", "[2.5e-3, 8.0e-4]");
 
 // axisymmetric: a cylinder of radius 0.8 mm at -20 m/s on a plate of radius 1.5 mm
-const std::string kAxisymmetric = R"(
-[[bodies]]
-name = "striker"
-material = "glass"
-shape = "box"
-lower = [0.0, 0.0]
-upper = [8.0e-4, 1.0e-3]
-spacing = 5.0e-5
-velocity = [0.0, -20.0]
-[[bodies]]
-name = "target"
-material = "glass"
-shape = "box"
-lower = [0.0, -1.0e-3]
-upper = [1.5e-3, 0.0]
-spacing = 5.0e-5
-velocity = [0.0, 0.0]
-)";
+const std::string kAxisymmetric =
+    striker_and_target("[0.0, 0.0]", "[8.0e-4, 1.0e-3]", "[0.0, -20.0]", "[0.0, -1.0e-3]", "[1.5e-3, 0.0]");
 
 // 3D: a 0.5 mm cube at (20, 5, -3) m/s against a 0.6 x 0.6 x 0.7 mm block, offset in y and z
 // (to 0.2 us: the contact and a wave transit of the cube)
-const std::string kThreeD = R"(
-[[bodies]]
-name = "striker"
-material = "glass"
-shape = "box"
-lower = [0.0, 0.0, 0.0]
-upper = [5.0e-4, 5.0e-4, 5.0e-4]
-spacing = 5.0e-5
-velocity = [20.0, 5.0, -3.0]
-[[bodies]]
-name = "target"
-material = "glass"
-shape = "box"
-lower = [5.0e-4, -2.0e-4, -1.0e-4]
-upper = [1.1e-3, 4.0e-4, 6.0e-4]
-spacing = 5.0e-5
-velocity = [0.0, 0.0, 0.0]
-)";
+const std::string kThreeD = striker_and_target("[0.0, 0.0, 0.0]", "[5.0e-4, 5.0e-4, 5.0e-4]", "[20.0, 5.0, -3.0]",
+                                               "[5.0e-4, -2.0e-4, -1.0e-4]", "[1.1e-3, 4.0e-4, 6.0e-4]");
 
 struct Balance {
   double energy_error = 0.0;  // max over the samples of |E / E0 - 1|

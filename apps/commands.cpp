@@ -1,8 +1,11 @@
 #include "apps/commands.hpp"
 
 #include <csignal>
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -66,6 +69,52 @@ void prepare_output(const std::string& out, const std::string& resolved_scene, b
   }
 }
 
+// A restart continues the same run, so the checkpoint's resolved scene (stored in it; in a folder
+// whose checkpoint predates that, the scene.toml its run wrote) must be this one, value by value,
+// with one exception: keys that a later program version added. Those are absent from the
+// checkpoint's scene and filled in here by their defaults, and a new key's default keeps the
+// behaviour of the version without it (README, "Long runs"). Returns the accepted keys as
+// "key = value" (empty when the hashes agree); any other difference refuses the checkpoint, naming
+// up to three changed keys.
+std::vector<std::string> later_keys_accepted(const Scene& scene, const CheckpointData& c, const std::string& path,
+                                             const std::string& scene_hash) {
+  namespace fs = std::filesystem;
+  const std::string hash = c.text("meta.scene_hash");
+  if (hash == scene_hash) return {};
+  auto refuse = [&](const std::string& what) {
+    throw CheckpointError(fmt::format("checkpoint {} is from a different scene (resolved-scene hash {}, this scene's {}{}): "
+                                      "restart with the same scene file and --set options", path, hash, scene_hash, what));
+  };
+  std::string earlier;
+  std::string earlier_name = path + ":meta.scene";
+  if (c.has("meta.scene")) {
+    earlier = c.text("meta.scene");
+  } else {
+    const fs::path folder_scene = fs::path(path).parent_path() / "scene.toml";
+    std::error_code ec;
+    if (!fs::exists(folder_scene, ec)) refuse("");
+    std::ifstream in(folder_scene, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    earlier = ss.str();
+    earlier_name = folder_scene.string();
+  }
+  std::vector<std::string> accepted, other;
+  for (const auto& k : scene.changes_since(earlier, earlier_name)) {
+    if (!k.earlier && k.defaulted_now)
+      accepted.push_back(k.key + " = " + *k.now);
+    else
+      other.push_back(fmt::format("{}: {} there, {} here", k.key, k.earlier.value_or("absent"), k.now.value_or("absent")));
+  }
+  if (!other.empty()) {
+    std::string list;
+    for (std::size_t i = 0; i < std::min<std::size_t>(3, other.size()); ++i) list += (i ? "; " : "") + other[i];
+    if (other.size() > 3) list += fmt::format("; and {} more", other.size() - 3);
+    refuse("; " + list);
+  }
+  return accepted;
+}
+
 template <class F>
 int guarded(F&& f) {
   try {
@@ -127,7 +176,14 @@ int run_command(const std::string& file, const RunOptions& opt) {
       if (restart) {  // refused (exit 2) before anything in the folder changes
         const std::string path = (fs::path(out) / "checkpoint.h5").string();
         checkpoint = CheckpointData::read(path);
-        run->sim.check_checkpoint(checkpoint, path);
+        const auto later = later_keys_accepted(scene, checkpoint, path, run->sim.scene_hash);
+        run->sim.check_checkpoint(checkpoint, path, /*scene_accepted=*/true);  // later_keys_accepted throws otherwise
+        if (!later.empty()) {
+          std::string list;
+          for (const auto& k : later) list += (list.empty() ? "" : ", ") + k;
+          std::cerr << "msph: restart: the checkpoint's scene lacks keys added since, taken at their defaults: " << list << "\n";
+          run->sim.metadata.set("restart_keys_added", list);
+        }
       }
       prepare_output(out, scene.resolved_text(), restart);
       if (opt.threads > 0) omp_set_num_threads(opt.threads);

@@ -397,6 +397,7 @@ std::unique_ptr<Run<Dim>> build_run(Scene& scene, const BuildLimits& limits) {
   md.set("version", MSPH_VERSION);
   md.set("scene_file", scene.file());
   sim.scene_hash = scene.resolved_hash();
+  sim.scene_text = scene.resolved_text();
   md.set("scene_hash", sim.scene_hash);
   md.set("name", title);
   md.set("geometry", run->geometry);

@@ -93,6 +93,7 @@ void SceneNode::fail(const std::string& key, const std::string& what) const {
 template <class T>
 void SceneNode::set_default(const std::string& key, T value) const {
   table_->insert_or_assign(key, std::move(value));
+  scene_->defaulted_.insert(key_path(key));
 }
 
 double SceneNode::number(const std::string& key, Range r) const {
@@ -483,6 +484,46 @@ std::string Scene::resolved_hash() const {
     h *= 1099511628211ull;
   }
   return fmt::format("{:016x}", h);
+}
+
+namespace {
+// Every value of a table by key path, as TOML text; tables and arrays of tables are walked.
+void flatten(const toml::table& t, const std::string& path, std::map<std::string, std::string>& out) {
+  for (auto&& [k, v] : t) {
+    const std::string kp = path.empty() ? std::string(k.str()) : path + "." + std::string(k.str());
+    if (const toml::table* sub = v.as_table()) {
+      flatten(*sub, kp, out);
+    } else if (const toml::array* arr = v.as_array(); arr && arr->is_array_of_tables()) {
+      for (std::size_t i = 0; i < arr->size(); ++i) flatten(*arr->get(i)->as_table(), fmt::format("{}.{}", kp, i), out);
+    } else {
+      std::stringstream ss;
+      v.visit([&](const auto& x) { ss << x; });
+      out[kp] = ss.str();
+    }
+  }
+}
+}  // namespace
+
+std::vector<Scene::KeyChange> Scene::changes_since(const std::string& earlier, const std::string& earlier_name) const {
+  toml::table old;
+  try {
+    old = toml::parse(earlier, earlier_name);
+  } catch (const toml::parse_error& e) {
+    throw SceneError(fmt::format("{}:{}:{}: TOML syntax error: {}", earlier_name, e.source().begin.line,
+                                 e.source().begin.column, e.description()));
+  }
+  std::map<std::string, std::string> a, b;
+  flatten(old, "", a);
+  flatten(doc_, "", b);
+  std::vector<KeyChange> out;
+  for (const auto& [k, v] : a) {
+    auto it = b.find(k);
+    if (it == b.end()) out.push_back({k, v, std::nullopt, false});
+    else if (it->second != v) out.push_back({k, v, it->second, defaulted_.count(k) > 0});
+  }
+  for (const auto& [k, v] : b)
+    if (!a.count(k)) out.push_back({k, std::nullopt, v, defaulted_.count(k) > 0});
+  return out;
 }
 
 }  // namespace msph

@@ -123,6 +123,17 @@ class Scene {
   // FNV-1a 64-bit hash of resolved_text(), hex.
   std::string resolved_hash() const;
 
+  // How this resolved scene differs, value by value, from an earlier resolved scene (TOML text,
+  // e.g. the one a checkpoint holds). Values are compared as TOML text at their key paths
+  // (arrays of tables by element number: bodies.0.spacing). Throws SceneError if `earlier` does
+  // not parse.
+  struct KeyChange {
+    std::string key;
+    std::optional<std::string> earlier, now;  // absent on that side: nullopt
+    bool defaulted_now = false;               // `now` is a default this scene filled in (not set by the scene)
+  };
+  std::vector<KeyChange> changes_since(const std::string& earlier, const std::string& earlier_name) const;
+
   [[noreturn]] void fail(const std::string& key_path, const std::string& what) const;
 
  private:
@@ -131,6 +142,7 @@ class Scene {
   std::string file_;
   toml::table doc_;
   std::map<std::string, std::set<std::string>> used_;  // table path -> keys read
+  std::set<std::string> defaulted_;                     // key paths filled in by their defaults
 };
 
 }  // namespace msph

@@ -176,6 +176,7 @@ struct Simulation {
   // Guarded runs (core/run_guard.hpp), checkpoints and restart.
   RunGuard<Dim> guard;
   std::string scene_hash;  // Scene::resolved_hash of the scene that built this run
+  std::string scene_text;  // Scene::resolved_text of it (kept in checkpoints, for restarts by a later version)
 
   // Runs to the end time (or max_steps) writing into out_dir, from t = 0 or, with `restart`, from
   // a checkpoint that check_checkpoint() accepted.
@@ -428,11 +429,13 @@ struct Simulation {
                                              what, t, when, step));
   }
   // Refuses (CheckpointError) a checkpoint of another program version, scene or dimension.
-  void check_checkpoint(const CheckpointData& c, const std::string& path) const {
+  // scene_accepted: the caller compared the checkpoint's resolved scene with this one key by key
+  // (apps/commands.cpp, later_keys_accepted) and accepted the difference of hash.
+  void check_checkpoint(const CheckpointData& c, const std::string& path, bool scene_accepted = false) const {
     const std::string version = c.text("meta.version"), hash = c.text("meta.scene_hash");
     if (version != MSPH_VERSION)
       throw CheckpointError(fmt::format("checkpoint {} was written by msph {}, this is msph {}", path, version, MSPH_VERSION));
-    if (hash != scene_hash)
+    if (hash != scene_hash && !scene_accepted)
       throw CheckpointError(fmt::format("checkpoint {} is from a different scene (resolved-scene hash {}, this scene's {}): "
                                         "restart with the same scene file and --set options", path, hash, scene_hash));
     if (c.integer("meta.dimension") != Dim)
@@ -475,6 +478,7 @@ struct Simulation {
     CheckpointData c;
     c.put_text("meta.version", MSPH_VERSION);
     c.put_text("meta.scene_hash", scene_hash);
+    c.put_text("meta.scene", scene_text);
     c.put_integer("meta.dimension", Dim);
     c.put_integer("meta.threads", omp_get_max_threads());
     const std::size_t n = state.size();

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/output/checkpoint_file.hpp"
 #include "test_support.hpp"
 
 extern char** environ;
@@ -259,8 +260,33 @@ BOOST_AUTO_TEST_CASE(unusable_checkpoints_are_refused) {
     BOOST_TEST(fs::exists(d / "summary.json"));  // the completed run's result stays
   };
 
-  // another scene: one --set more
+  // another scene: one --set more (the refusal names the key and both values)
   refused(copy("scene"), "--set scheme.cfl=0.25", "is from a different scene");
+  refused(copy("scene_named"), "--set scheme.cfl=0.25", "scheme.cfl: 0.29999999999999999 there, 0.25 here");
+
+  // A checkpoint of a program version that lacked a key: its stored scene without that line (and
+  // so another hash). A key this scene does not set, filled in by its default (the behaviour of
+  // the version that lacked it), is accepted; a key the scene sets is not.
+  auto without_line = [&](const std::string& name, const std::string& line) {
+    const fs::path d = copy(name);
+    const std::string f = (d / "checkpoint.h5").string();
+    CheckpointData c = CheckpointData::read(f);
+    std::string text = c.text("meta.scene");
+    const std::size_t at = text.find("\n" + line + "\n");
+    BOOST_REQUIRE_MESSAGE(at != std::string::npos, line);
+    text.erase(at + 1, line.size() + 1);
+    c.put_text("meta.scene", text);
+    c.put_text("meta.scene_hash", "0123456789abcdef");
+    c.write(f);
+    return d;
+  };
+  refused(without_line("lacks_set_key", "cfl = 0.29999999999999999"), "", "scheme.cfl: absent there, 0.29999999999999999 here");
+  const fs::path later = without_line("lacks_default_key", "artificial_stress = false");
+  BOOST_TEST(test::run_msph(run + " --restart " + later.string(), &err) == 0, err);
+  BOOST_TEST(err.find("taken at their defaults: scheme.artificial_stress = false") != std::string::npos, err);
+  const std::string resumed = test::read_text(later / "summary.json");
+  BOOST_TEST(resumed.find("\"restart_keys_added\": \"scheme.artificial_stress = false\"") != std::string::npos);
+  BOOST_TEST(test::read_text(later / "series.csv") == test::read_text(good / "series.csv"));  // the same run, continued
 
   // truncated: the first half of the file
   const fs::path trunc = copy("truncated");

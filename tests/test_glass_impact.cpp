@@ -6,8 +6,13 @@
 //  - spall starts on the back surface after the compressive wave can have reached it
 //    (2 mm / c_l = 0.33 us, c_l = 6.09 km/s) and before 1 us (the paper: about 0.4 us);
 //  - finite, positive front and back spall diameters.
-// The quick scene's wave arrival and incident pressure are reported, not asserted: at this
-// resolution they miss the issue's 2 % and 5 % bounds (README of the case).
+// The wave arrival (issue #7: within 2 % of theory) is asserted at distribution 1's spacings
+// (10 / 20 um), on a plate cut to 2 mm radius and run to 0.45 us: a wave from the cut edge reaches
+// the axis after 4 mm / c_l = 0.66 us, so the axis sees the full plate's history (measured: the
+// same 6,048.5 m/s as the full 20 mm plate). The quick scene's 40 um glass misses the bound
+// (+4.1 %; 30 um: +1.4 %; README of the case), so there it is only reported. The incident
+// pressure is reported, not asserted: the first-contact peak does not converge with the spacing
+// (README of the case: 42.3 / 27.4 / 35.8 GPa at 20 / 30 / 40 um against Eq. (8)'s 30.87 GPa).
 // MSPH (conservative form, orders 1 and 2) to 0.8 us: the same energy bound (that form conserves
 // exactly up to the time integration; the strong form gains 62 % in 0.5 us here) and the same
 // window for the back-surface spall.
@@ -42,6 +47,24 @@ BOOST_AUTO_TEST_CASE(quick_scene) {
                              << test::json_number(json, "incident_pressure_GPa") << " GPa");
   BOOST_TEST((std::isfinite(Dfs) && Dfs > 0.0));
   BOOST_TEST((std::isfinite(Dbs) && Dbs > 0.0));
+}
+
+BOOST_AUTO_TEST_CASE(wave_arrival_at_distribution_1_spacing) {
+  const auto dir = test::temp_dir("glass_arrival");
+  std::string err;
+  BOOST_REQUIRE_MESSAGE(test::run_msph("run " + test::source_path("verification/glass_impact/distribution_1.toml") +
+                                           " --quiet --threads 1 --set bodies.1.upper=[2.0e-3,0.0]"
+                                           " --set boundaries.0.lower=[1.96e-3,-1.0] --set simulation.end_time=4.5e-7"
+                                           " --set output.snapshot_interval=1e-6 --out " + dir.string(), &err) == 0, err);
+  const std::string json = test::read_text(dir / "summary.json");
+  // longitudinal wave speed of Table 1's glass: c_l = sqrt((K + 4 G / 3) / rho0), K = A1
+  const double c_l = std::sqrt((45.4e9 + 4.0 / 3.0 * 27.9e9) / 2230.0);
+  const double speed = test::json_number(json, "back_arrival_wave_speed_m_s");
+  const double arrival = test::json_number(json, "back_arrival_time_us");
+  BOOST_TEST_MESSAGE("wave speed " << speed << " m/s (c_l " << c_l << "), arrival " << arrival << " us (2 mm / c_l "
+                                   << 2.0e-3 / c_l * 1e6 << " us)");
+  BOOST_TEST(std::abs(speed / c_l - 1.0) < 0.02);
+  BOOST_TEST(std::abs(arrival / (2.0e-3 / c_l * 1e6) - 1.0) < 0.02);
 }
 
 BOOST_AUTO_TEST_CASE(quick_scene_msph_conservative) {

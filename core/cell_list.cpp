@@ -364,7 +364,7 @@ void CellList<Dim>::neighbours(NeighbourList& out) const {
   }
   for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
 
-  out.index.resize(out.offset[n]);
+  resize_for_overwrite(out.index, out.offset[n]);
   if (periodic) {
     sweep<true, true>(out);
   } else {

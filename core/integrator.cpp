@@ -108,7 +108,7 @@ class Leapfrog final : public Integrator<Dim> {
   void save(CheckpointData& c) const override {
     Integrator<Dim>::save(c);
     c.put_integer("integrator.leapfrog_valid", valid_ ? 1 : 0);
-    if (valid_) c.put("integrator.leapfrog_dv", this->r_[0].dv.empty() ? nullptr : this->r_[0].dv[0].data(), Dim * this->r_[0].dv.size());
+    if (valid_) c.put_view("integrator.leapfrog_dv", this->r_[0].dv.empty() ? nullptr : this->r_[0].dv[0].data(), Dim * this->r_[0].dv.size());
   }
   void restore(const CheckpointData& c) override {
     Integrator<Dim>::restore(c);
@@ -232,7 +232,7 @@ class PredictEvaluateCorrect final : public Integrator<Dim> {
     if (!valid_) return;
     auto spans = const_cast<Rates<Dim>&>(this->r_[0]).spans();
     for (std::size_t k = 0; k < spans.size(); ++k)
-      c.put("integrator.pec_rate_" + std::to_string(k), spans[k].data, spans[k].size);
+      c.put_view("integrator.pec_rate_" + std::to_string(k), spans[k].data, spans[k].size);
   }
   void restore(const CheckpointData& c) override {
     Integrator<Dim>::restore(c);

@@ -8,6 +8,19 @@
 
 namespace msph {
 
+// Resizes v to n elements that the caller overwrites. Growing past the capacity frees the old
+// block before the new one (with 1/32 headroom) is taken: std::vector::resize keeps both while it
+// copies and takes up to twice the size, and at a neighbour rebuild that transient was the run's
+// peak memory (distribution 1: 33.6 MB for a 22.4 MB candidate list, about 110 bytes per particle).
+template <class T>
+void resize_for_overwrite(std::vector<T>& v, std::size_t n) {
+  if (n > v.capacity()) {
+    std::vector<T>().swap(v);
+    v.reserve(n + n / 32);
+  }
+  v.resize(n);
+}
+
 struct NeighbourList {
   std::vector<std::size_t> offset;  // size n+1; row i is index[offset[i] .. offset[i+1])
   std::vector<Index> index;         // concatenated rows

@@ -231,7 +231,7 @@ class NeighbourSearch final : public Package<Dim> {
     const Vec<Dim>* const x = xe_.data();
     const double* const h = he_.data();
     const std::uint8_t* const active = active_.data();
-    keep_.resize(candidates_.pairs());
+    resize_for_overwrite(keep_, candidates_.pairs());
     list_.offset.resize(n_ + 1);
     std::uint8_t* const keep = keep_.data();
     std::size_t* const offset = list_.offset.data();
@@ -254,7 +254,7 @@ class NeighbourSearch final : public Package<Dim> {
     }
     offset[0] = 0;
     for (std::size_t i = 0; i < n_; ++i) offset[i + 1] += offset[i];
-    list_.index.resize(offset[n_]);
+    resize_for_overwrite(list_.index, offset[n_]);
     copy_kept();
   }
 

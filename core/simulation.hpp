@@ -484,26 +484,26 @@ struct Simulation {
     const std::size_t n = state.size();
     c.put_integer("state.n", static_cast<std::int64_t>(n));
     c.put_integer("state.has_stress", state.has_stress() ? 1 : 0);
-    c.put("state.x", doubles_of(state.x), Dim * n);
-    c.put("state.v", doubles_of(state.v), Dim * n);
-    c.put("state.x0", doubles_of(state.x0), Dim * n);
-    c.put("state.m", state.m);
-    c.put("state.rho", state.rho);
-    c.put("state.e", state.e);
-    c.put("state.h", state.h);
-    c.put("state.p", state.p);
-    c.put("state.cs", state.cs);
+    c.put_view("state.x", doubles_of(state.x), Dim * n);
+    c.put_view("state.v", doubles_of(state.v), Dim * n);
+    c.put_view("state.x0", doubles_of(state.x0), Dim * n);
+    c.put_view("state.m", state.m.data(), n);
+    c.put_view("state.rho", state.rho.data(), n);
+    c.put_view("state.e", state.e.data(), n);
+    c.put_view("state.h", state.h.data(), n);
+    c.put_view("state.p", state.p.data(), n);
+    c.put_view("state.cs", state.cs.data(), n);
     c.put_integers("state.body", state.body);
     c.put_integers("state.material", state.material);
     c.put_integers("state.id", state.id);
     if (state.has_stress()) {
-      c.put("state.S", doubles_of(state.S), 9 * n);
-      c.put("state.L", doubles_of(state.L), 9 * n);
+      c.put_view("state.S", doubles_of(state.S), 9 * n);
+      c.put_view("state.L", doubles_of(state.L), 9 * n);
     }
     std::string names;
     for (const auto& [name, f] : state.internal) {
       names += name + "\n";
-      c.put("state.internal." + name, f);
+      c.put_view("state.internal." + name, f.data(), f.size());
     }
     c.put_text("state.internal_names", names);
     c.put_integer("state.has_removal", state.removal.empty() ? 0 : 1);

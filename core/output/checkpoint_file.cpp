@@ -1,6 +1,7 @@
 #include "core/output/checkpoint_file.hpp"
 
 #include <cstring>
+#include <stdexcept>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -59,6 +60,14 @@ void CheckpointData::put(const std::string& name, const double* data, std::size_
   entries_[name] = std::move(e);
 }
 
+void CheckpointData::put_view(const std::string& name, const double* data, std::size_t n) {
+  Entry e;
+  e.type = f64;
+  e.view = n > 0 ? data : nullptr;
+  e.view_n = n;
+  entries_[name] = std::move(e);
+}
+
 void CheckpointData::put_integers(const std::string& name, std::vector<std::int64_t> v) {
   Entry e;
   e.type = i64;
@@ -80,7 +89,11 @@ const CheckpointData::Entry& CheckpointData::entry(const std::string& name, Type
   return it->second;
 }
 
-const std::vector<double>& CheckpointData::doubles(const std::string& name) const { return entry(name, f64).d; }
+const std::vector<double>& CheckpointData::doubles(const std::string& name) const {
+  const Entry& e = entry(name, f64);
+  if (e.view_n > 0) throw std::logic_error("checkpoint entry '" + name + "' is a write-only view (put_view)");
+  return e.d;
+}
 
 const std::vector<double>& CheckpointData::doubles(const std::string& name, std::size_t n) const {
   const auto& d = doubles(name);
@@ -111,9 +124,9 @@ std::uint64_t CheckpointData::checksum() const {
   for (const auto& [name, e] : entries_) {
     f.add(name.data(), name.size() + 1);  // with the terminating zero
     f.add(&e.type, 1);
-    const std::uint64_t n = e.type == f64 ? e.d.size() : e.type == i64 ? e.i.size() : e.s.size();
+    const std::uint64_t n = e.type == f64 ? e.view_n + e.d.size() : e.type == i64 ? e.i.size() : e.s.size();
     f.add(&n, sizeof n);
-    if (e.type == f64) f.add(e.d.data(), e.d.size() * sizeof(double));
+    if (e.type == f64) f.add(e.view_n ? e.view : e.d.data(), n * sizeof(double));
     else if (e.type == i64) f.add(e.i.data(), e.i.size() * sizeof(std::int64_t));
     else f.add(e.s.data(), e.s.size());
   }
@@ -128,10 +141,10 @@ void CheckpointData::write(const std::string& path) const {
     Handle fh{file, H5Fclose};
     for (const auto& [name, e] : entries_) {
       if (name.find('/') != std::string::npos) throw std::logic_error("checkpoint entry names hold no '/': " + name);
-      const hsize_t n = e.type == f64 ? e.d.size() : e.type == i64 ? e.i.size() : e.s.size();
+      const hsize_t n = e.type == f64 ? e.view_n + e.d.size() : e.type == i64 ? e.i.size() : e.s.size();
       const hid_t file_type = e.type == f64 ? H5T_IEEE_F64LE : e.type == i64 ? H5T_STD_I64LE : H5T_STD_U8LE;
       const hid_t mem_type = e.type == f64 ? H5T_NATIVE_DOUBLE : e.type == i64 ? H5T_NATIVE_INT64 : H5T_NATIVE_UCHAR;
-      const void* data = e.type == f64 ? static_cast<const void*>(e.d.data())
+      const void* data = e.type == f64 ? static_cast<const void*>(e.view_n ? e.view : e.d.data())
                          : e.type == i64 ? static_cast<const void*>(e.i.data())
                                          : static_cast<const void*>(e.s.data());
       Handle sp{H5Screate_simple(1, &n, nullptr), H5Sclose};

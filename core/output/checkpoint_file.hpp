@@ -33,6 +33,10 @@ class CheckpointData {
   }
   void put_integer(const std::string& name, std::int64_t v) { put_integers(name, std::vector<std::int64_t>{v}); }
   void put_text(const std::string& name, const std::string& text);
+  // A write-only entry of n doubles at data, not copied: the caller keeps them alive and
+  // unchanged until write() (the particle state's arrays: a copy of them was a third of a
+  // checkpointed run's peak memory, about 320 bytes per particle in 2D). Read accessors refuse it.
+  void put_view(const std::string& name, const double* data, std::size_t n);
 
   bool has(const std::string& name) const { return entries_.count(name) > 0; }
   // Accessors throw CheckpointError when the entry is missing, of another type or (sized
@@ -56,6 +60,8 @@ class CheckpointData {
   struct Entry {
     Type type = f64;
     std::vector<double> d;
+    const double* view = nullptr;  // put_view: view_n doubles not owned (d empty)
+    std::size_t view_n = 0;
     std::vector<std::int64_t> i;
     std::string s;
   };

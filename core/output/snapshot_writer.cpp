@@ -1,6 +1,10 @@
 #include "core/output/snapshot_writer.hpp"
 
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
@@ -14,36 +18,44 @@ namespace msph {
 
 namespace {
 
-// An HDF5 file built in memory (core driver, no backing store). HDF5 never touches the disk:
-// image() hands back the file's bytes, which the caller writes like any other file, so that a
-// full disk or a lost folder is an ordinary write error (HDF5 1.10 crashes at exit after a
-// failed close of a file on a full disk).
+// An HDF5 snapshot written straight to PATH.tmp (renamed to PATH by commit()) after a check that
+// the file system has room for it (Room below). The room check is what keeps a full disk an
+// ordinary, reported write error: HDF5 1.10 crashes at exit after a failed close of a file on a
+// full disk. (Until session 7 the file was built in memory with the core driver and its image
+// copied out and written, which held the snapshot twice, as driver buffer and as copy: 489 bytes
+// per particle at distribution 1, a third of the run's peak memory. A disk filled by another
+// process between the check and the write is the one case this leaves to HDF5.)
 class H5File {
  public:
-  explicit H5File(const std::string& path) : path_(path) {
-    const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-    if (fapl < 0 || H5Pset_fapl_core(fapl, std::size_t(1) << 20, 0) < 0) {
-      if (fapl >= 0) H5Pclose(fapl);
-      throw OutputError("cannot set up the in-memory HDF5 file for " + path);
-    }
-    id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-    H5Pclose(fapl);
-    if (id_ < 0) throw OutputError("cannot create HDF5 file " + path);
+  H5File(const std::string& path, std::uintmax_t data_bytes, std::size_t datasets) : path_(path), tmp_(temporary_name(path)) {
+    namespace fs = std::filesystem;
+    // HDF5's superblock, root group and one object header per dataset: a few hundred bytes each
+    const std::uintmax_t need = data_bytes + 4096 * (datasets + 16);
+    std::error_code ec;
+    const fs::space_info room = fs::space(fs::path(path).parent_path(), ec);
+    if (!ec && room.available < need)
+      throw OutputError(fmt::format("cannot write {} ({}: it needs {:.1f} MiB, the file system has {:.1f} MiB free)", tmp_,
+                                    std::strerror(ENOSPC), need / 1048576.0, room.available / 1048576.0));
+    id_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (id_ < 0) throw OutputError("cannot create HDF5 file " + tmp_);
   }
   ~H5File() {
-    if (id_ >= 0) H5Fclose(id_);
+    if (id_ >= 0) {  // not committed: an error on the way
+      H5Fclose(id_);
+      std::remove(tmp_.c_str());
+    }
   }
   H5File(const H5File&) = delete;
   H5File& operator=(const H5File&) = delete;
-  // The complete file as bytes.
-  std::string image() {
-    if (H5Fflush(id_, H5F_SCOPE_GLOBAL) < 0) throw OutputError("cannot flush HDF5 file " + path_);
-    const ssize_t size = H5Fget_file_image(id_, nullptr, 0);
-    if (size < 0) throw OutputError("cannot get the image of HDF5 file " + path_);
-    std::string bytes(static_cast<std::size_t>(size), '\0');
-    if (H5Fget_file_image(id_, bytes.data(), bytes.size()) != size)
-      throw OutputError("cannot get the image of HDF5 file " + path_);
-    return bytes;
+  // Closes the file and renames PATH.tmp to PATH.
+  void commit() {
+    const herr_t st = H5Fclose(id_);
+    id_ = -1;
+    if (st < 0) {
+      std::remove(tmp_.c_str());
+      throw OutputError("cannot close HDF5 file " + tmp_);
+    }
+    commit_temporary(path_);
   }
   hid_t id() const { return id_; }
 
@@ -52,6 +64,34 @@ class H5File {
   }
   void dataset(const std::string& name, const std::int32_t* data, std::size_t n) {
     write(name, H5T_NATIVE_INT32, H5T_STD_I32LE, data, n, 1);
+  }
+  // An n x comps dataset of doubles whose row i fill(i, row) writes, in blocks of rows, so that a
+  // field stored otherwise in memory (Vec<2> padded to 3 components, S column-major) needs no
+  // copy of the whole field.
+  template <class Fill>
+  void rows(const std::string& name, std::size_t n, int comps, Fill&& fill) {
+    constexpr std::size_t block = 4096;
+    hsize_t dims[2] = {static_cast<hsize_t>(n), static_cast<hsize_t>(comps)};
+    hid_t sp = H5Screate_simple(2, dims, nullptr);
+    hid_t ds = H5Dcreate2(id_, name.c_str(), H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (ds < 0) {
+      H5Sclose(sp);
+      throw OutputError("cannot create dataset " + name + " in " + path_);
+    }
+    std::vector<double> buf(std::min(n, block) * static_cast<std::size_t>(comps));
+    herr_t st = 0;
+    for (std::size_t i0 = 0; i0 < n && st >= 0; i0 += block) {
+      const std::size_t m = std::min(block, n - i0);
+      for (std::size_t i = 0; i < m; ++i) fill(i0 + i, buf.data() + i * static_cast<std::size_t>(comps));
+      const hsize_t start[2] = {static_cast<hsize_t>(i0), 0}, count[2] = {static_cast<hsize_t>(m), static_cast<hsize_t>(comps)};
+      hid_t mem = H5Screate_simple(2, count, nullptr);
+      st = H5Sselect_hyperslab(sp, H5S_SELECT_SET, start, nullptr, count, nullptr);
+      if (st >= 0) st = H5Dwrite(ds, H5T_NATIVE_DOUBLE, mem, sp, H5P_DEFAULT, buf.data());
+      H5Sclose(mem);
+    }
+    H5Dclose(ds);
+    H5Sclose(sp);
+    if (st < 0) throw OutputError("cannot write dataset " + name + " to " + path_);
   }
   void attribute(const std::string& name, double v) {
     hid_t sp = H5Screate(H5S_SCALAR);
@@ -77,17 +117,9 @@ class H5File {
     H5Sclose(sp);
     if (st < 0) throw OutputError("cannot write dataset " + name + " to " + path_);
   }
-  std::string path_;
+  std::string path_, tmp_;
   hid_t id_ = -1;
 };
-
-template <int Dim>
-std::vector<double> pad3(const std::vector<Vec<Dim>>& v) {
-  std::vector<double> o(3 * v.size(), 0.0);
-  for (std::size_t i = 0; i < v.size(); ++i)
-    for (int a = 0; a < Dim; ++a) o[3 * i + a] = v[i][a];
-  return o;
-}
 
 template <class T>
 std::vector<std::int32_t> as_int32(const std::vector<T>& v) {
@@ -162,13 +194,16 @@ SnapshotWriter::Entry SnapshotWriter::write_file(const ParticleState<Dim>& s, do
   e.n = s.size();
   const std::string path = (std::filesystem::path(dir_) / e.file).string();
   const std::size_t n = s.size();
-  std::string image;
   {
-    H5File f(path);
+    // 3 vectors padded to 3, 6 scalars, 4 integer fields, S (9), the internal fields
+    const std::size_t doubles = 9 + 6 + (s.has_stress() ? 9 : 0) + s.internal.size();
+    H5File f(path, n * (doubles * sizeof(double) + 4 * sizeof(std::int32_t)), 14 + s.internal.size());
     f.attribute("time", t);
     f.attribute("step", static_cast<double>(step));
-    auto vec = [&](const std::string& name, const std::vector<Vec<Dim>>& v) {
-      f.dataset(name, pad3(v).data(), n, 3);
+    auto vec = [&](const std::string& name, const std::vector<Vec<Dim>>& v) {  // padded to 3 components
+      f.rows(name, n, 3, [&](std::size_t i, double* row) {
+        for (int a = 0; a < 3; ++a) row[a] = a < Dim ? v[i][a] : 0.0;
+      });
       e.fields.push_back({name, 3, false});
     };
     auto scalar = [&](const std::string& name, const std::vector<double>& v) {
@@ -196,18 +231,16 @@ SnapshotWriter::Entry SnapshotWriter::write_file(const ParticleState<Dim>& s, do
       for (std::size_t i = 0; i < n; ++i) conn[i] = static_cast<std::int32_t>(i);
       f.dataset("vertices", conn.data(), n);
     }
-    if (s.has_stress()) {
-      std::vector<double> S(9 * n);
-      for (std::size_t i = 0; i < n; ++i)
+    if (s.has_stress()) {  // S(a, b) at 3 a + b
+      f.rows("deviatoric_stress", n, 9, [&](std::size_t i, double* row) {
         for (int a = 0; a < 3; ++a)
-          for (int b = 0; b < 3; ++b) S[9 * i + 3 * a + b] = s.S[i](a, b);
-      f.dataset("deviatoric_stress", S.data(), n, 9);
+          for (int b = 0; b < 3; ++b) row[3 * a + b] = s.S[i](a, b);
+      });
       e.fields.push_back({"deviatoric_stress", 9, false});
     }
     for (const auto& [name, v] : s.internal) scalar(name, v);
-    image = f.image();
+    f.commit();
   }
-  write_file_atomically(path, image);
   return e;
 }
 

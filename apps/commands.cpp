@@ -69,6 +69,17 @@ void prepare_output(const std::string& out, const std::string& resolved_scene, b
   }
 }
 
+// A checkpoint written before checkpoints kept their scene (meta.scene) is matched with the
+// folder's scene.toml, which a restart then replaces: the old one is kept under this name first.
+constexpr const char* kCheckpointSceneFile = "scene_of_checkpoint.toml";
+
+std::string read_text_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 // A restart continues the same run, so the checkpoint's resolved scene (stored in it; in a folder
 // whose checkpoint predates that, the scene.toml its run wrote) must be this one, value by value,
 // with one exception: keys that a later program version added. Those are absent from the
@@ -89,15 +100,21 @@ std::vector<std::string> later_keys_accepted(const Scene& scene, const Checkpoin
   std::string earlier_name = path + ":meta.scene";
   if (c.has("meta.scene")) {
     earlier = c.text("meta.scene");
-  } else {
-    const fs::path folder_scene = fs::path(path).parent_path() / "scene.toml";
-    std::error_code ec;
-    if (!fs::exists(folder_scene, ec)) refuse("");
-    std::ifstream in(folder_scene, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    earlier = ss.str();
-    earlier_name = folder_scene.string();
+    // the stored scene must be the one that wrote the checkpoint
+    if (Scene::resolved_hash_of(earlier, earlier_name) != hash)
+      refuse(fmt::format("; {} does not hash to the checkpoint's scene", earlier_name));
+  } else {  // a checkpoint from before meta.scene: the folder's scene file that hashes to it
+    const fs::path dir = fs::path(path).parent_path();
+    for (const fs::path& p : {dir / "scene.toml", dir / kCheckpointSceneFile}) {
+      std::error_code ec;
+      if (!fs::exists(p, ec)) continue;
+      const std::string text = read_text_file(p);
+      if (Scene::resolved_hash_of(text, p.string()) != hash) continue;
+      earlier = text;
+      earlier_name = p.string();
+      break;
+    }
+    if (earlier.empty()) refuse(fmt::format("; no scene file in {} hashes to it", dir.string()));
   }
   std::vector<std::string> accepted, other;
   for (const auto& k : scene.changes_since(earlier, earlier_name)) {
@@ -106,6 +123,7 @@ std::vector<std::string> later_keys_accepted(const Scene& scene, const Checkpoin
     else
       other.push_back(fmt::format("{}: {} there, {} here", k.key, k.earlier.value_or("absent"), k.now.value_or("absent")));
   }
+  if (other.empty() && accepted.empty()) other.push_back("no value differs, yet the hashes do");
   if (!other.empty()) {
     std::string list;
     for (std::size_t i = 0; i < std::min<std::size_t>(3, other.size()); ++i) list += (i ? "; " : "") + other[i];
@@ -183,6 +201,12 @@ int run_command(const std::string& file, const RunOptions& opt) {
           for (const auto& k : later) list += (list.empty() ? "" : ", ") + k;
           std::cerr << "msph: restart: the checkpoint's scene lacks keys added since, taken at their defaults: " << list << "\n";
           run->sim.metadata.set("restart_keys_added", list);
+          // keep the scene that the old-format checkpoint hashes to before scene.toml is replaced
+          const fs::path folder_scene = fs::path(out) / "scene.toml", kept = fs::path(out) / kCheckpointSceneFile;
+          std::error_code ec;
+          if (!checkpoint.has("meta.scene") && !fs::exists(kept, ec) &&
+              Scene::resolved_hash_of(read_text_file(folder_scene), folder_scene.string()) == checkpoint.text("meta.scene_hash"))
+            fs::copy_file(folder_scene, kept, ec);
         }
       }
       prepare_output(out, scene.resolved_text(), restart);

@@ -4,12 +4,17 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <hdf5.h>
 
 #include "apps/commands.hpp"
 #include "apps/sweep_command.hpp"
 #include "apps/verify_command.hpp"
 
 int main(int argc, char** argv) {
+  // No HDF5 clean-up at exit: every file the program writes is closed explicitly, and HDF5 1.10's
+  // clean-up crashes (SIGSEGV) on a file whose close failed on a full disk, which would turn the
+  // reported write error (exit status 2) into a signal (tests/bad_input: disk_full_inside_hdf5).
+  H5dont_atexit();
   CLI::App app{"msph: solid mechanics with classic SPH and modified SPH (MSPH)"};
   app.set_version_flag("--version", std::string("msph ") + MSPH_VERSION);
   app.require_subcommand(1);

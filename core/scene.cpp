@@ -474,9 +474,10 @@ std::string Scene::resolved_text() const {
   return ss.str();
 }
 
-std::string Scene::resolved_hash() const {
+namespace {
+std::string fnv1a_of_printed(const toml::table& doc) {
   std::stringstream ss;
-  ss << doc_;
+  ss << doc;
   const std::string s = ss.str();
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : s) {
@@ -484,6 +485,22 @@ std::string Scene::resolved_hash() const {
     h *= 1099511628211ull;
   }
   return fmt::format("{:016x}", h);
+}
+
+toml::table parse_resolved(const std::string& text, const std::string& name) {
+  try {
+    return toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    throw SceneError(fmt::format("{}:{}:{}: TOML syntax error: {}", name, e.source().begin.line,
+                                 e.source().begin.column, e.description()));
+  }
+}
+}  // namespace
+
+std::string Scene::resolved_hash() const { return fnv1a_of_printed(doc_); }
+
+std::string Scene::resolved_hash_of(const std::string& text, const std::string& name) {
+  return fnv1a_of_printed(parse_resolved(text, name));
 }
 
 namespace {
@@ -505,13 +522,7 @@ void flatten(const toml::table& t, const std::string& path, std::map<std::string
 }  // namespace
 
 std::vector<Scene::KeyChange> Scene::changes_since(const std::string& earlier, const std::string& earlier_name) const {
-  toml::table old;
-  try {
-    old = toml::parse(earlier, earlier_name);
-  } catch (const toml::parse_error& e) {
-    throw SceneError(fmt::format("{}:{}:{}: TOML syntax error: {}", earlier_name, e.source().begin.line,
-                                 e.source().begin.column, e.description()));
-  }
+  const toml::table old = parse_resolved(earlier, earlier_name);
   std::map<std::string, std::string> a, b;
   flatten(old, "", a);
   flatten(doc_, "", b);

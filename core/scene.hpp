@@ -122,6 +122,10 @@ class Scene {
   std::string resolved_text() const;
   // FNV-1a 64-bit hash of resolved_text(), hex.
   std::string resolved_hash() const;
+  // The same hash of a resolved scene given as text (a checkpoint's, a run folder's scene.toml):
+  // parsed and printed as resolved_hash() prints, so it equals the hash of the scene that wrote it.
+  // Throws SceneError if the text does not parse.
+  static std::string resolved_hash_of(const std::string& text, const std::string& name);
 
   // How this resolved scene differs, value by value, from an earlier resolved scene (TOML text,
   // e.g. the one a checkpoint holds). Values are compared as TOML text at their key paths

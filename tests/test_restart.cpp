@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "core/output/checkpoint_file.hpp"
+#include "core/scene.hpp"
 #include "test_support.hpp"
 
 extern char** environ;
@@ -238,7 +239,7 @@ BOOST_AUTO_TEST_CASE(msph_same_bits_with_a_neighbour_skin) {
 BOOST_AUTO_TEST_CASE(unusable_checkpoints_are_refused) {
   const fs::path dir = test::temp_dir("restart_refused"), good = dir / "good";
   const std::string sets = "--set bodies.0.spacing=7.62e-4 --set simulation.end_time=4e-6 "
-                           "--set output.checkpoint_interval=2e-6 --threads 1 --quiet";
+                           "--set output.checkpoint_interval=1.5e-6 --threads 1 --quiet";  // last checkpoint at 3 us, before the end
   const std::string run = "run " + kScene + " " + sets;
   std::string err;
   BOOST_REQUIRE_MESSAGE(test::run_msph(run + " --out " + good.string(), &err) == 0, err);
@@ -267,7 +268,9 @@ BOOST_AUTO_TEST_CASE(unusable_checkpoints_are_refused) {
   // A checkpoint of a program version that lacked a key: its stored scene without that line (and
   // so another hash). A key this scene does not set, filled in by its default (the behaviour of
   // the version that lacked it), is accepted; a key the scene sets is not.
-  auto without_line = [&](const std::string& name, const std::string& line) {
+  // rehash: store the hash of the edited scene (as the version without the key would have);
+  // false: a hash of another scene (the stored scene edited after its run wrote the checkpoint).
+  auto without_line = [&](const std::string& name, const std::string& line, bool rehash = true) {
     const fs::path d = copy(name);
     const std::string f = (d / "checkpoint.h5").string();
     CheckpointData c = CheckpointData::read(f);
@@ -276,17 +279,43 @@ BOOST_AUTO_TEST_CASE(unusable_checkpoints_are_refused) {
     BOOST_REQUIRE_MESSAGE(at != std::string::npos, line);
     text.erase(at + 1, line.size() + 1);
     c.put_text("meta.scene", text);
-    c.put_text("meta.scene_hash", "0123456789abcdef");
+    c.put_text("meta.scene_hash", rehash ? Scene::resolved_hash_of(text, "edited") : std::string("0123456789abcdef"));
     c.write(f);
     return d;
   };
   refused(without_line("lacks_set_key", "cfl = 0.29999999999999999"), "", "scheme.cfl: absent there, 0.29999999999999999 here");
+  refused(without_line("scene_not_its_hash", "artificial_stress = false", false), "",
+          "does not hash to the checkpoint's scene");
   const fs::path later = without_line("lacks_default_key", "artificial_stress = false");
   BOOST_TEST(test::run_msph(run + " --restart " + later.string(), &err) == 0, err);
   BOOST_TEST(err.find("taken at their defaults: scheme.artificial_stress = false") != std::string::npos, err);
   const std::string resumed = test::read_text(later / "summary.json");
   BOOST_TEST(resumed.find("\"restart_keys_added\": \"scheme.artificial_stress = false\"") != std::string::npos);
   BOOST_TEST(test::read_text(later / "series.csv") == test::read_text(good / "series.csv"));  // the same run, continued
+
+  // A checkpoint from before checkpoints kept their scene: matched with the folder's scene.toml
+  // (here without the defaulted key), which the accepted restart replaces after keeping it as
+  // scene_of_checkpoint.toml, so that a second restart from the same checkpoint is accepted too.
+  {
+    const fs::path d = copy("old_format");
+    const std::string f = (d / "checkpoint.h5").string();
+    CheckpointData c = CheckpointData::read(f);
+    std::string text = test::read_text(d / "scene.toml");
+    const std::string line = "artificial_stress = false\n";
+    const std::size_t at = text.find("\n" + line);
+    BOOST_REQUIRE(at != std::string::npos);
+    text.erase(at + 1, line.size());
+    std::ofstream(d / "scene.toml", std::ios::binary) << text;
+    c.erase("meta.scene");
+    c.put_text("meta.scene_hash", Scene::resolved_hash_of(text, "edited"));
+    c.write(f);
+    for (int k = 0; k < 2; ++k) {
+      BOOST_TEST(test::run_msph(run + " --restart " + d.string(), &err) == 0, err);
+      BOOST_TEST(err.find("taken at their defaults: scheme.artificial_stress = false") != std::string::npos, err);
+      BOOST_TEST(test::read_text(d / "series.csv") == test::read_text(good / "series.csv"));
+    }
+    BOOST_TEST(test::read_text(d / "scene_of_checkpoint.toml") == text);
+  }
 
   // truncated: the first half of the file
   const fs::path trunc = copy("truncated");
@@ -324,7 +353,7 @@ BOOST_AUTO_TEST_CASE(unusable_checkpoints_are_refused) {
   BOOST_TEST(test::run_msph(run + " --restart " + ns.string(), &err) == 2);
   BOOST_TEST(err.find("is missing or shorter than when checkpoint") != std::string::npos, err);
 
-  // the intact checkpoint of the same scene is taken up (the run completes again from t = 2 us)
+  // the intact checkpoint of the same scene is taken up (the run completes again from t = 3 us)
   BOOST_TEST(test::run_msph(run + " --restart " + good.string(), &err) == 0, err);
   BOOST_TEST(test::json_number(test::read_text(good / "summary.json"), "restarted_from_step") > 0.0);
 }

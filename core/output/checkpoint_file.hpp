@@ -39,6 +39,7 @@ class CheckpointData {
   void put_view(const std::string& name, const double* data, std::size_t n);
 
   bool has(const std::string& name) const { return entries_.count(name) > 0; }
+  void erase(const std::string& name) { entries_.erase(name); }
   // Accessors throw CheckpointError when the entry is missing, of another type or (sized
   // forms) of another length.
   const std::vector<double>& doubles(const std::string& name) const;

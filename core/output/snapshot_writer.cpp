@@ -31,9 +31,11 @@ class H5File {
     namespace fs = std::filesystem;
     // HDF5's superblock, root group and one object header per dataset: a few hundred bytes each
     const std::uintmax_t need = data_bytes + 4096 * (datasets + 16);
+    // (MSPH_TEST_SKIP_ROOM_CHECK set: no check, so that tests/bad_input can fill a disk while
+    // HDF5 writes and see that failure reported too.)
     std::error_code ec;
     const fs::space_info room = fs::space(fs::path(path).parent_path(), ec);
-    if (!ec && room.available < need)
+    if (!ec && room.available < need && !std::getenv("MSPH_TEST_SKIP_ROOM_CHECK"))
       throw OutputError(fmt::format("cannot write {} ({}: it needs {:.1f} MiB, the file system has {:.1f} MiB free)", tmp_,
                                     std::strerror(ENOSPC), need / 1048576.0, room.available / 1048576.0));
     id_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);

@@ -68,7 +68,7 @@ def setup_case(setup, out, mounts):
             mounts.append(out)
             return None
         return "running as root and mount is not permitted: no read-only folder to test"
-    if setup in ("disk_full", "disk_small"):
+    if setup in ("disk_full", "disk_small", "disk_small_unchecked"):
         os.makedirs(out)
         if not try_mount(out, "size=8k"):
             return "mount is not permitted here: no small file system to fill"
@@ -86,9 +86,10 @@ def setup_case(setup, out, mounts):
     raise SystemExit(f"unknown setup '{setup}'")
 
 
-def run_msph(msph, args, cwd):
+def run_msph(msph, args, cwd, env_extra=None):
+    env = dict(os.environ, **(env_extra or {}))
     p = subprocess.Popen([msph] + args, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         start_new_session=True)
+                         start_new_session=True, env=env)
     try:
         out, err = p.communicate(timeout=TIMEOUT_S)
         return p.returncode, out.decode("utf-8", "replace"), err.decode("utf-8", "replace"), False
@@ -120,7 +121,10 @@ def check_case(msph, case_dir, case, scratch):
         if skip:
             return [], skip
         args = [fill(a) for a in shlex.split(case["args"])]
-        rc, stdout, stderr, hung = run_msph(msph, args, tmp)
+        # *_unchecked: without the snapshot writer's free-space check, so that the disk fills
+        # while HDF5 writes the file (core/output/snapshot_writer.cpp)
+        env_extra = {"MSPH_TEST_SKIP_ROOM_CHECK": "1"} if case["setup"].endswith("_unchecked") else None
+        rc, stdout, stderr, hung = run_msph(msph, args, tmp, env_extra)
         fails = []
         if hung:
             fails.append(f"did not finish within {TIMEOUT_S} s")

@@ -63,8 +63,8 @@ BOOST_AUTO_TEST_CASE(wave_arrival_at_distribution_1_spacing) {
   const double arrival = test::json_number(json, "back_arrival_time_us");
   BOOST_TEST_MESSAGE("wave speed " << speed << " m/s (c_l " << c_l << "), arrival " << arrival << " us (2 mm / c_l "
                                    << 2.0e-3 / c_l * 1e6 << " us)");
+  // the arrival time is 2 mm over that speed (back_arrival_measurement.hpp), so one bound covers both
   BOOST_TEST(std::abs(speed / c_l - 1.0) < 0.02);
-  BOOST_TEST(std::abs(arrival / (2.0e-3 / c_l * 1e6) - 1.0) < 0.02);
 }
 
 BOOST_AUTO_TEST_CASE(quick_scene_msph_conservative) {

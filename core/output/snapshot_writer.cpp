@@ -19,12 +19,13 @@ namespace msph {
 namespace {
 
 // An HDF5 snapshot written straight to PATH.tmp (renamed to PATH by commit()) after a check that
-// the file system has room for it (Room below). The room check is what keeps a full disk an
-// ordinary, reported write error: HDF5 1.10 crashes at exit after a failed close of a file on a
-// full disk. (Until session 7 the file was built in memory with the core driver and its image
-// copied out and written, which held the snapshot twice, as driver buffer and as copy: 489 bytes
-// per particle at distribution 1, a third of the run's peak memory. A disk filled by another
-// process between the check and the write is the one case this leaves to HDF5.)
+// the file system has room for it. A write that fails anyway (a quota, another process filling
+// the disk) is an OutputError like any other: the temporary is removed, and msph's main() turns
+// off HDF5's exit clean-up, which crashed after such a failed close (tests/bad_input:
+// disk_full_during_run stops at the check, disk_full_inside_hdf5 inside HDF5). Until session 7
+// the file was built in memory by the core driver and its image copied out, which held the
+// snapshot twice at the peak: 489 bytes per particle at distribution 1, a third of the run's
+// peak memory (bench/README.md, memory_per_particle.sh).
 class H5File {
  public:
   H5File(const std::string& path, std::uintmax_t data_bytes, std::size_t datasets) : path_(path), tmp_(temporary_name(path)) {

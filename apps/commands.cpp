@@ -85,10 +85,14 @@ std::string read_text_file(const std::filesystem::path& p) {
 // with one exception: keys that a later program version added. Those are absent from the
 // checkpoint's scene and filled in here by their defaults, and a new key's default keeps the
 // behaviour of the version without it (README, "Long runs"). Returns the accepted keys as
-// "key = value" (empty when the hashes agree); any other difference refuses the checkpoint, naming
-// up to three changed keys.
-std::vector<std::string> later_keys_accepted(const Scene& scene, const CheckpointData& c, const std::string& path,
-                                             const std::string& scene_hash) {
+// "key = value" (none when the hashes agree) and whether the scene was the folder's scene.toml;
+// any other difference refuses the checkpoint, naming up to three changed keys.
+struct LaterKeys {
+  std::vector<std::string> keys;
+  bool from_folder_scene = false;  // matched with scene.toml, which the restart will replace
+};
+LaterKeys later_keys_accepted(const Scene& scene, const CheckpointData& c, const std::string& path,
+                              const std::string& scene_hash) {
   namespace fs = std::filesystem;
   const std::string hash = c.text("meta.scene_hash");
   if (hash == scene_hash) return {};
@@ -96,6 +100,7 @@ std::vector<std::string> later_keys_accepted(const Scene& scene, const Checkpoin
     throw CheckpointError(fmt::format("checkpoint {} is from a different scene (resolved-scene hash {}, this scene's {}{}): "
                                       "restart with the same scene file and --set options", path, hash, scene_hash, what));
   };
+  LaterKeys result;
   std::string earlier;
   std::string earlier_name = path + ":meta.scene";
   if (c.has("meta.scene")) {
@@ -112,11 +117,13 @@ std::vector<std::string> later_keys_accepted(const Scene& scene, const Checkpoin
       if (Scene::resolved_hash_of(text, p.string()) != hash) continue;
       earlier = text;
       earlier_name = p.string();
+      result.from_folder_scene = p.filename() == "scene.toml";
       break;
     }
     if (earlier.empty()) refuse(fmt::format("; no scene file in {} hashes to it", dir.string()));
   }
-  std::vector<std::string> accepted, other;
+  std::vector<std::string>& accepted = result.keys;
+  std::vector<std::string> other;
   for (const auto& k : scene.changes_since(earlier, earlier_name)) {
     if (!k.earlier && k.defaulted_now)
       accepted.push_back(k.key + " = " + *k.now);
@@ -130,7 +137,7 @@ std::vector<std::string> later_keys_accepted(const Scene& scene, const Checkpoin
     if (other.size() > 3) list += fmt::format("; and {} more", other.size() - 3);
     refuse("; " + list);
   }
-  return accepted;
+  return result;
 }
 
 template <class F>
@@ -194,19 +201,18 @@ int run_command(const std::string& file, const RunOptions& opt) {
       if (restart) {  // refused (exit 2) before anything in the folder changes
         const std::string path = (fs::path(out) / "checkpoint.h5").string();
         checkpoint = CheckpointData::read(path);
-        const auto later = later_keys_accepted(scene, checkpoint, path, run->sim.scene_hash);
-        run->sim.check_checkpoint(checkpoint, path, /*scene_accepted=*/true);  // later_keys_accepted throws otherwise
-        if (!later.empty()) {
+        run->sim.check_checkpoint(checkpoint, path);
+        const LaterKeys later = later_keys_accepted(scene, checkpoint, path, run->sim.scene_hash);
+        if (!later.keys.empty()) {
           std::string list;
-          for (const auto& k : later) list += (list.empty() ? "" : ", ") + k;
+          for (const auto& k : later.keys) list += (list.empty() ? "" : ", ") + k;
           std::cerr << "msph: restart: the checkpoint's scene lacks keys added since, taken at their defaults: " << list << "\n";
           run->sim.metadata.set("restart_keys_added", list);
-          // keep the scene that the old-format checkpoint hashes to before scene.toml is replaced
-          const fs::path folder_scene = fs::path(out) / "scene.toml", kept = fs::path(out) / kCheckpointSceneFile;
+        }
+        if (later.from_folder_scene) {  // keep the scene the old-format checkpoint hashes to
           std::error_code ec;
-          if (!checkpoint.has("meta.scene") && !fs::exists(kept, ec) &&
-              Scene::resolved_hash_of(read_text_file(folder_scene), folder_scene.string()) == checkpoint.text("meta.scene_hash"))
-            fs::copy_file(folder_scene, kept, ec);
+          fs::copy_file(fs::path(out) / "scene.toml", fs::path(out) / kCheckpointSceneFile,
+                        fs::copy_options::skip_existing, ec);
         }
       }
       prepare_output(out, scene.resolved_text(), restart);

@@ -428,16 +428,13 @@ struct Simulation {
     throw SimulationError(check, fmt::format("guard '{}': {}: {} at t = {:.6e} s {} {}", check, guard.where(state, i),
                                              what, t, when, step));
   }
-  // Refuses (CheckpointError) a checkpoint of another program version, scene or dimension.
-  // scene_accepted: the caller compared the checkpoint's resolved scene with this one key by key
-  // (apps/commands.cpp, later_keys_accepted) and accepted the difference of hash.
-  void check_checkpoint(const CheckpointData& c, const std::string& path, bool scene_accepted = false) const {
-    const std::string version = c.text("meta.version"), hash = c.text("meta.scene_hash");
+  // Refuses (CheckpointError) a checkpoint of another program version or dimension, or one whose
+  // series rows are gone. Whether it is this run's scene is decided by the front end, key by key
+  // (apps/commands.cpp, later_keys_accepted).
+  void check_checkpoint(const CheckpointData& c, const std::string& path) const {
+    const std::string version = c.text("meta.version");
     if (version != MSPH_VERSION)
       throw CheckpointError(fmt::format("checkpoint {} was written by msph {}, this is msph {}", path, version, MSPH_VERSION));
-    if (hash != scene_hash && !scene_accepted)
-      throw CheckpointError(fmt::format("checkpoint {} is from a different scene (resolved-scene hash {}, this scene's {}): "
-                                        "restart with the same scene file and --set options", path, hash, scene_hash));
     if (c.integer("meta.dimension") != Dim)
       throw CheckpointError(fmt::format("checkpoint {} holds a {}D state, this scene is {}D", path, c.integer("meta.dimension"), Dim));
     // the series rows up to the checkpoint (series.csv.tmp, or series.csv of a completed run)

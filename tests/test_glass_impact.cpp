@@ -16,12 +16,17 @@
 // MSPH (conservative form, orders 1 and 2) to 0.8 us: the same energy bound (that form conserves
 // exactly up to the time integration; the strong form gains 62 % in 0.5 us here) and the same
 // window for the back-surface spall.
+// The spall-zone measures (verification/glass_impact/spall_zone_measurement.hpp) on a constructed
+// pair of surface layers whose spalled and D = 1 particles are placed by hand: every diameter,
+// run radius, line count and line time follows from the definitions in that header.
 #define BOOST_TEST_MODULE glass_impact
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
 
+#include "core/output/json_writer.hpp"
 #include "test_support.hpp"
+#include "verification/glass_impact/spall_zone_measurement.hpp"
 
 using namespace msph;
 
@@ -86,4 +91,85 @@ BOOST_AUTO_TEST_CASE(quick_scene_msph_conservative) {
     BOOST_TEST(t_back < 0.8);
     BOOST_TEST(test::json_number(json, "front_spall_diameter_mm") > 0.0);
   }
+}
+
+namespace {
+// The numbers of the JSON array stored under "key" (first occurrence).
+std::vector<double> json_array(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\"\\s*:\\s*\\[([^\\]]*)\\]");
+  std::smatch m;
+  if (!std::regex_search(json, m, re)) throw std::runtime_error("no array " + key + " in JSON");
+  std::vector<double> v;
+  std::stringstream ss(m[1].str());
+  for (std::string item; std::getline(ss, item, ',');)
+    if (item.find_first_not_of(" \n") != std::string::npos) v.push_back(std::stod(item));
+  return v;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(spall_zone_measures_of_constructed_layers) {
+  // A plate of thickness H seen through its two surface layers: particle k of a layer at
+  // r0 = (k + 1/2) dx, k = 0..249 (to 5 mm), front z0 = -dx/2, back z0 = -H + dx/2.
+  const double dx = 2.0e-5, H = 2.0e-3;
+  const int n = 250;
+  ParticleState<2> s;
+  s.internal["failed"];
+  s.internal["damage"];
+  s.resize(2 * n, false);
+  auto r0 = [&](int k) { return (k + 0.5) * dx; };
+  for (int layer = 0; layer < 2; ++layer)
+    for (int k = 0; k < n; ++k) {
+      const std::size_t i = layer * n + k;
+      s.id[i] = i;
+      s.x0[i] = s.x[i] = Vec<2>(r0(k), layer == 0 ? -0.5 * dx : -H + 0.5 * dx);
+    }
+  auto spall = [&](int layer, int k0, int k1) { for (int k = k0; k <= k1; ++k) s.internal["failed"][layer * n + k] = 1.0; };
+  auto crush = [&](int layer, int k0, int k1) { for (int k = k0; k <= k1; ++k) s.internal["damage"][layer * n + k] = 1.0; };
+  SpallZoneMeasurement<2> zone(0, H, dx, 5.0e-3);
+  // front: crushed crater floor k 0-9 (D = 1), spalled ring k 10-20 from 1 us, a spall line
+  // k 100-102 at 2 us, and D = 1 only at k 150-151 (and at k 153: one intact particle between,
+  // a gap of 2 spacings, so a further run); back: spalled k 0-30 from 0.5 us, D = 1 at k 31-40.
+  spall(1, 0, 30);
+  zone.sample(s, 0.5e-6);
+  crush(0, 0, 9);
+  spall(0, 10, 20);
+  crush(1, 31, 40);
+  zone.sample(s, 1.0e-6);
+  spall(0, 100, 102);
+  crush(0, 150, 151);
+  crush(0, 153, 153);
+  zone.sample(s, 2.0e-6);
+  JsonObject j;
+  zone.report(j);
+  const std::string json = j.str();
+  BOOST_TEST_MESSAGE(json);
+  const double mm = 1e3, tol = 1e-9;
+  // hydrostatic-tension spall only
+  BOOST_TEST(std::abs(test::json_number(json, "front_spall_diameter_mm") - 2 * r0(102) * mm) < tol);
+  BOOST_TEST(std::abs(test::json_number(json, "back_spall_diameter_mm") - 2 * r0(30) * mm) < tol);
+  BOOST_TEST(std::abs(test::json_number(json, "front_spall_initiation_us") - 1.0) < tol);
+  BOOST_TEST(std::abs(test::json_number(json, "back_spall_initiation_us") - 0.5) < tol);
+  BOOST_TEST(std::abs(test::json_number(json, "front_spalled_radius_mm") - r0(20) * mm) < tol);
+  BOOST_TEST(std::abs(test::json_number(json, "back_spalled_radius_mm") - r0(30) * mm) < tol);
+  BOOST_TEST(test::json_number(json, "front_spall_lines") == 1.0);
+  BOOST_TEST(test::json_number(json, "back_spall_lines") == 0.0);
+  const auto fl = json_array(json, "front_spall_line_radii_mm"), ft = json_array(json, "front_spall_line_times_us");
+  BOOST_REQUIRE(fl.size() == 1u);
+  BOOST_REQUIRE(ft.size() == 1u);
+  BOOST_TEST(std::abs(fl[0] - r0(100) * mm) < tol);
+  BOOST_TEST(std::abs(ft[0] - 2.0) < tol);
+  // spalled or D = 1
+  BOOST_TEST(std::abs(test::json_number(json, "front_failed_diameter_mm") - 2 * r0(153) * mm) < tol);
+  BOOST_TEST(std::abs(test::json_number(json, "back_failed_diameter_mm") - 2 * r0(40) * mm) < tol);
+  BOOST_TEST(std::abs(test::json_number(json, "front_failed_radius_mm") - r0(20) * mm) < tol);
+  BOOST_TEST(std::abs(test::json_number(json, "back_failed_radius_mm") - r0(40) * mm) < tol);
+  BOOST_TEST(test::json_number(json, "front_failed_lines") == 3.0);
+  BOOST_TEST(test::json_number(json, "back_failed_lines") == 0.0);
+  const auto fd = json_array(json, "front_failed_line_radii_mm");
+  BOOST_REQUIRE(fd.size() == 3u);
+  BOOST_TEST(std::abs(fd[0] - r0(100) * mm) < tol);
+  BOOST_TEST(std::abs(fd[1] - r0(150) * mm) < tol);
+  BOOST_TEST(std::abs(fd[2] - r0(153) * mm) < tol);
+  // the back layer is unbroken in current r: not perforated
+  BOOST_TEST(json.find("\"perforated\": false") != std::string::npos);
 }

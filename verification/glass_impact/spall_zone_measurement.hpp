@@ -37,6 +37,10 @@
 //                            reached the surface (D_fs / 2 is the outermost one's r0);
 //   front/back_spall_line_radii_mm, _times_us   each line's inner r0 and the time its first
 //                            particle spalled;
+//   front/back_failed_radius_mm, _failed_lines, _failed_line_radii_mm   the same runs with
+//                            "spalled" widened to "spalled or D = 1", from the final state (no
+//                            times: D = 1 is not time-stamped): the second reading of the
+//                            paper's "spalled" (see front/back_failed_diameter_mm);
 //   spall_front_speed_m_s      the mean speed of the spalled region along the back surface:
 //                            the least-squares slope of the central run's outer r0 against time
 //                            over the samples where it lies between 0 and 90 % of its final value
@@ -153,6 +157,21 @@ class SpallZoneMeasurement final : public Measurement<Dim> {
       j.set(side + "_spall_line_radii_mm", rm);
       j.set(side + "_spall_line_times_us", tu);
     }
+    for (const bool fr : {true, false}) {  // Table 4 with the second reading
+      std::vector<std::pair<double, double>> broken;  // (r0, 0): D = 1 carries no time
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        if (s.body[i] != body_ || !(fr ? front(s, i) : back(s, i)) || !(s.x0[i][0] < window_)) continue;
+        if ((it != s.internal.end() && it->second[i] != 0.0) || (dm != s.internal.end() && dm->second[i] >= 1.0))
+          broken.push_back({s.x0[i][0], 0.0});
+      }
+      const Runs r = split_runs(std::move(broken));
+      const std::string side = fr ? "front" : "back";
+      j.set(side + "_failed_radius_mm", r.central * 1e3);
+      j.set(side + "_failed_lines", r.line_r.size());
+      std::vector<double> rm;
+      for (double x : r.line_r) rm.push_back(x * 1e3);
+      j.set(side + "_failed_line_radii_mm", rm);
+    }
     j.set("spall_front_speed_m_s", front_speed());
   }
 
@@ -169,18 +188,24 @@ class SpallZoneMeasurement final : public Measurement<Dim> {
       if (s.body[i] != body_ || s.id[i] >= failed_at_.size() || failed_at_[s.id[i]] < 0.0) continue;
       if ((front_layer ? front(s, i) : back(s, i)) && s.x0[i][0] < window_) spalled.push_back({s.x0[i][0], failed_at_[s.id[i]]});
     }
-    std::sort(spalled.begin(), spalled.end());
-    Runs out;  // central: outer r0 of the innermost run; lines: the runs outside it
+    return split_runs(std::move(spalled));
+  }
+  // Splits surface particles (r0, time) into runs along r0: a run ends where two neighbours in r0
+  // are more than 1.5 spacings apart. central: outer r0 of the innermost run; lines: the runs
+  // outside it, each with its inner r0 and its earliest time.
+  Runs split_runs(std::vector<std::pair<double, double>> p) const {
+    std::sort(p.begin(), p.end());
+    Runs out;
     std::size_t k = 0;
-    if (!spalled.empty()) {
-      while (k + 1 < spalled.size() && spalled[k + 1].first - spalled[k].first <= 1.5 * dx_) ++k;
-      out.central = spalled[k].first;
+    if (!p.empty()) {
+      while (k + 1 < p.size() && p[k + 1].first - p[k].first <= 1.5 * dx_) ++k;
+      out.central = p[k].first;
       ++k;
     }
-    while (k < spalled.size()) {
-      out.line_r.push_back(spalled[k].first);
-      double t = spalled[k].second;
-      while (k + 1 < spalled.size() && spalled[k + 1].first - spalled[k].first <= 1.5 * dx_) t = std::min(t, spalled[++k].second);
+    while (k < p.size()) {
+      out.line_r.push_back(p[k].first);
+      double t = p[k].second;
+      while (k + 1 < p.size() && p[k + 1].first - p[k].first <= 1.5 * dx_) t = std::min(t, p[++k].second);
       out.line_t.push_back(t);
       ++k;
     }

@@ -47,8 +47,16 @@ struct Material {
 
   // Sound speed used for the time step and the artificial viscosity: the longitudinal speed
   // c^2 = (dp/drho)_s + 4 G / (3 rho); for a fluid G = 0 and it is the bulk sound speed.
-  double sound_speed(double rho, double e) const {
-    const double c2 = eos->sound_speed_squared(rho, e) + 4.0 * shear_modulus() / (3.0 * rho);
+  // A failed point (spall) carries no deviator: update() zeroes S after every stage that
+  // changed it, so no force ever sees a shear stress there and the shear term is not a signal
+  // speed of the discrete system; it is the bulk speed, (dp/drho)_s alone (AUTODYN's bulk
+  // failure likewise leaves failed material without shear strength). With G kept, spalled
+  // glass ejecta whose rings expand to the density floor (axisymmetric: rho ~ 1/r as a ring
+  // moves out) had c = sqrt(4 G / (3 rho)) = 41 km/s at 0.01 rho0 and set the time step of
+  // distribution 1 after 5 us to 0.18 ns instead of the 0.62 ns of the steel remnant
+  // (verification/glass_impact/README.md, "The time step after spall").
+  double sound_speed(double rho, double e, bool failed = false) const {
+    const double c2 = eos->sound_speed_squared(rho, e) + (failed ? 0.0 : 4.0 * shear_modulus() / (3.0 * rho));
     return std::sqrt(std::max(c2, 0.0));
   }
   // Small-strain longitudinal wave speed at the reference state, sqrt((K0 + 4G/3) / rho0).

@@ -1,7 +1,8 @@
 #pragma once
 // The materials as a package. Reads: rho, e, S, L, material and the internal variables its
 // models need; writes: p, cs, dS/dt and those internal variables.
-//   prepare       pressure (EOS; no tension once failed) and sound speed of every particle
+//   prepare       pressure (EOS; no tension once failed) and sound speed of every particle (bulk
+//                 only once failed: Material::sound_speed)
 //   evaluate      dS/dt from the velocity gradient the scheme filled (Hooke + Jaumann)
 //   finish_stage  Material::update per particle: return map, damage, failure, temperature
 //                 (skipped after a leapfrog kick, which changes only v and e);
@@ -47,8 +48,9 @@ class MaterialPackage final : public Package<Dim> {
     for (std::size_t i = 0; i < n; ++i) {
       const Material& mat = materials_[s.material[i]];
       const double p = mat.eos->pressure(s.rho[i], s.e[i]);
-      s.p[i] = (failed && failed[i] != 0.0) ? std::max(p, 0.0) : p;
-      s.cs[i] = mat.sound_speed(s.rho[i], s.e[i]);
+      const bool has_failed = failed && failed[i] != 0.0;
+      s.p[i] = has_failed ? std::max(p, 0.0) : p;
+      s.cs[i] = mat.sound_speed(s.rho[i], s.e[i], has_failed);
     }
   }
 

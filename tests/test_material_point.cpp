@@ -262,6 +262,22 @@ BOOST_AUTO_TEST_CASE(library_sets_build) {
              tt::tolerance(1e-14));
 }
 
+// The sound speed of the time step and the viscosity: longitudinal, c^2 = (dp/drho)_s + 4 G /
+// (3 rho), for an intact point; bulk only, (dp/drho)_s, for a failed (spalled) one, which carries
+// no deviator. Table 1's glass at rho0 and e = 0: (A1 + 4 G / 3) / rho0 against A1 / rho0; in
+// expansion at the 1 % density floor of the glass scenes the polynomial's tension branch gives
+// C1 / rho0 (Table 1: C1 = A1 = 45.4 GPa; C2 = 0), where the shear term alone would be
+// 4 G / (3 * 0.01 rho0) (41 km/s).
+BOOST_AUTO_TEST_CASE(failed_points_have_the_bulk_sound_speed) {
+  const Material glass = build(library_text("fused_silica_table1"), "glass");
+  const double rho0 = 2230.0, K = 45.4e9, G = 27.9e9;
+  BOOST_TEST(glass.sound_speed(rho0, 0.0) == std::sqrt((K + 4.0 * G / 3.0) / rho0), tt::tolerance(1e-14));
+  BOOST_TEST(glass.sound_speed(rho0, 0.0, true) == std::sqrt(K / rho0), tt::tolerance(1e-14));
+  BOOST_TEST(glass.sound_speed(0.01 * rho0, 0.0, true) == std::sqrt(K / rho0), tt::tolerance(1e-12));
+  BOOST_TEST(glass.sound_speed(0.01 * rho0, 0.0) == std::sqrt(K / rho0 + 4.0 * G / (3.0 * 0.01 * rho0)),
+             tt::tolerance(1e-12));
+}
+
 BOOST_AUTO_TEST_CASE(invalid_data_is_rejected_naming_material_and_key) {
   const std::string glass = library_text("fused_silica_table1"), steel = library_text("steel_4340");
   struct Case {

@@ -18,5 +18,5 @@ speeds="[0.0,-1350.0],[0.0,-1700.0],[0.0,-2000.0],[0.0,-2300.0],[0.0,-2600.0],[0
 build/apps/msph sweep "$scene" --vary "bodies.0.velocity=$speeds" \
   --set simulation.end_time=$end --set output.snapshot_interval=5.0e-6 --set output.series_interval=1.0e-7 \
   --report total_energy_initial_J --report front_spall_diameter_mm --report back_spall_diameter_mm \
-  --report hole_diameter_mm --report perforated --jobs "$jobs" --out "$out" || true
+  --report hole_diameter_mm --report perforated --report front_failed_diameter_mm --report back_failed_diameter_mm --jobs "$jobs" --out "$out" || true
 /usr/bin/python3 verification/glass_impact/fit_energy.py "$out"

@@ -128,7 +128,7 @@ def main():
                  f"{fmt(s.get('back_spall_initiation_us'))} | {fmt(s.get('back_spalled_radius_mm'))} | "
                  f"{', '.join(fmt(x) for x in fr) or '-'} / {', '.join(fmt(x) for x in br) or '-'} |")
     L += ["", "The same with \"spalled\" widened to \"spalled or D = 1\" (from the final state; no times). The paper "
-          "(section 3.2): front lines reach the surface at r = 1.89 and 3.44 mm, back lines at 2.08, 3.28, 3.58 and 4 mm "
+          "(section 3.3, distribution not named): front lines reach the surface at r = 1.89 and 3.44 mm, back lines at 2.08, 3.28, 3.58 and 4 mm "
           "(its distribution 1's D_fs = 6.88 mm is twice 3.44).", "",
           "| run | front lines | front radius mm | back lines | back radius mm | line radii front / back mm |",
           "|---|---|---|---|---|---|"]

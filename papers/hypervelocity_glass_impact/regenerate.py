@@ -80,6 +80,12 @@ def pct(ours, paper):
     return f"{100.0 * (ours / paper - 1.0):+.1f} %"
 
 
+def line_radii(summary, reading):
+    """"front radii / back radii" of a run's radial lines (reading: spall or failed), "-" for none."""
+    return " / ".join(", ".join(fmt(x) for x in summary.get(f"{side}_{reading}_line_radii_mm") or []) or "-"
+                      for side in ("front", "back"))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", nargs="*", default=None, metavar="NAME=RUN_DIR")
@@ -121,23 +127,17 @@ def main():
           "| run | front lines | front initiation us | front spalled radius mm | back lines | back initiation us | back spalled radius mm | line radii front / back mm |",
           "|---|---|---|---|---|---|---|---|"]
     for n, s in S.items():
-        fr = s.get("front_spall_line_radii_mm") or []
-        br = s.get("back_spall_line_radii_mm") or []
         L.append(f"| {n} | {fmt(s.get('front_spall_lines'))} | {fmt(s.get('front_spall_initiation_us'))} | "
                  f"{fmt(s.get('front_spalled_radius_mm'))} | {fmt(s.get('back_spall_lines'))} | "
-                 f"{fmt(s.get('back_spall_initiation_us'))} | {fmt(s.get('back_spalled_radius_mm'))} | "
-                 f"{', '.join(fmt(x) for x in fr) or '-'} / {', '.join(fmt(x) for x in br) or '-'} |")
+                 f"{fmt(s.get('back_spall_initiation_us'))} | {fmt(s.get('back_spalled_radius_mm'))} | {line_radii(s, 'spall')} |")
     L += ["", "The same with \"spalled\" widened to \"spalled or D = 1\" (from the final state; no times). The paper "
           "(section 3.3, distribution not named): front lines reach the surface at r = 1.89 and 3.44 mm, back lines at 2.08, 3.28, 3.58 and 4 mm "
           "(its distribution 1's D_fs = 6.88 mm is twice 3.44).", "",
           "| run | front lines | front radius mm | back lines | back radius mm | line radii front / back mm |",
           "|---|---|---|---|---|---|"]
     for n, s in S.items():
-        fr = s.get("front_failed_line_radii_mm") or []
-        br = s.get("back_failed_line_radii_mm") or []
         L.append(f"| {n} | {fmt(s.get('front_failed_lines'))} | {fmt(s.get('front_failed_radius_mm'))} | "
-                 f"{fmt(s.get('back_failed_lines'))} | {fmt(s.get('back_failed_radius_mm'))} | "
-                 f"{', '.join(fmt(x) for x in fr) or '-'} / {', '.join(fmt(x) for x in br) or '-'} |")
+                 f"{fmt(s.get('back_failed_lines'))} | {fmt(s.get('back_failed_radius_mm'))} | {line_radii(s, 'failed')} |")
     cR, cs, cl, nu = rayleigh_speed(K_GLASS, G_GLASS, RHO_GLASS)
     L += ["", "## Sections 3.2 and 3.3", "",
           f"Table 1's K and mu give nu = {nu:.3f}, c_s = {cs / 1e3:.3f} km/s, c_l = {cl / 1e3:.3f} km/s and, from the "

@@ -151,11 +151,8 @@ class SpallZoneMeasurement final : public Measurement<Dim> {
       const std::string side = fr ? "front" : "back";
       j.set(side + "_spalled_radius_mm", r.central * 1e3);
       j.set(side + "_spall_lines", r.line_r.size());
-      std::vector<double> rm, tu;
-      for (double x : r.line_r) rm.push_back(x * 1e3);
-      for (double x : r.line_t) tu.push_back(x * 1e6);
-      j.set(side + "_spall_line_radii_mm", rm);
-      j.set(side + "_spall_line_times_us", tu);
+      j.set(side + "_spall_line_radii_mm", scaled(r.line_r, 1e3));
+      j.set(side + "_spall_line_times_us", scaled(r.line_t, 1e6));
     }
     for (const bool fr : {true, false}) {  // Table 4 with the second reading
       std::vector<std::pair<double, double>> broken;  // (r0, 0): D = 1 carries no time
@@ -168,9 +165,7 @@ class SpallZoneMeasurement final : public Measurement<Dim> {
       const std::string side = fr ? "front" : "back";
       j.set(side + "_failed_radius_mm", r.central * 1e3);
       j.set(side + "_failed_lines", r.line_r.size());
-      std::vector<double> rm;
-      for (double x : r.line_r) rm.push_back(x * 1e3);
-      j.set(side + "_failed_line_radii_mm", rm);
+      j.set(side + "_failed_line_radii_mm", scaled(r.line_r, 1e3));
     }
     j.set("spall_front_speed_m_s", front_speed());
   }
@@ -189,6 +184,10 @@ class SpallZoneMeasurement final : public Measurement<Dim> {
       if ((front_layer ? front(s, i) : back(s, i)) && s.x0[i][0] < window_) spalled.push_back({s.x0[i][0], failed_at_[s.id[i]]});
     }
     return split_runs(std::move(spalled));
+  }
+  static std::vector<double> scaled(std::vector<double> v, double factor) {
+    for (double& x : v) x *= factor;
+    return v;
   }
   // Splits surface particles (r0, time) into runs along r0: a run ends where two neighbours in r0
   // are more than 1.5 spacings apart. central: outer r0 of the innermost run; lines: the runs

@@ -13,6 +13,7 @@
 #include "apps/data_paths.hpp"
 #include "apps/scene_builder.hpp"
 #include "core/output/atomic_file.hpp"
+#include "core/output/snapshot_reader.hpp"
 #include "kernels/kernel_table.hpp"
 #include "kernels/swegle_criterion.hpp"
 
@@ -235,6 +236,63 @@ int run_command(const std::string& file, const RunOptions& opt) {
                                  "results in {}\n",
                                  sim.state.size(), sim.steps, sim.t, sim.wall_s,
                                  sim.wall_s > 0 ? sim.state.size() * double(sim.steps) / sim.wall_s : 0.0, out);
+      return 0;
+    });
+  });
+}
+
+int measure_command(const std::string& run_dir, const std::string& out_file) {
+  return guarded([&] {
+    namespace fs = std::filesystem;
+    const fs::path scene_file = fs::path(run_dir) / "scene.toml";
+    std::error_code ec;
+    if (!fs::is_regular_file(scene_file, ec))
+      throw OutputFolderError(fmt::format("{}: no scene.toml there; expected the output folder of an msph run", run_dir));
+    Scene scene = load(scene_file.string(), {});
+    return with_dimension(scene, [&]<int Dim>() {
+      auto run = build_run<Dim>(scene);
+      auto& sim = run->sim;
+      std::vector<fs::path> files;  // snap_NNNNNN.h5, numbered in time order
+      for (const auto& entry : fs::directory_iterator(fs::path(run_dir) / "snapshots", ec)) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind("snap_", 0) == 0 && entry.path().extension() == ".h5") files.push_back(entry.path());
+      }
+      std::sort(files.begin(), files.end());
+      if (files.empty()) throw OutputFolderError(fmt::format("{}: no snapshots/snap_*.h5 to measure", run_dir));
+      std::vector<Measurement<Dim>*> measured;
+      std::string skipped;
+      for (auto& m : sim.measurements) {
+        if (m->needs_every_step()) skipped += (skipped.empty() ? "" : ", ") + m->name();
+        else measured.push_back(m.get());
+      }
+      std::string lines;
+      for (const fs::path& f : files) {
+        try {
+          const Snapshot snap = read_snapshot(f.string());
+          load_snapshot(sim.state, snap);
+          for (Measurement<Dim>* m : measured) {
+            m->on_reorder(sim.state);
+            m->sample(sim.state, snap.time);
+          }
+          JsonObject j;
+          j.set("t_s", snap.time);
+          j.set("step", snap.step);
+          for (const Measurement<Dim>* m : measured) m->report(j);
+          lines += (lines.empty() ? "[\n" : ",\n") + j.str();
+        } catch (const std::runtime_error& e) {
+          throw OutputFolderError(e.what());
+        }
+      }
+      lines += "\n]\n";
+      const std::string out = out_file.empty() ? (fs::path(run_dir) / "snapshot_measures.json").string() : out_file;
+      try {
+        write_file_atomically(out, lines);
+      } catch (const OutputError& e) {
+        throw OutputFolderError(fmt::format("--out '{}': {}", out, e.what()));
+      }
+      std::cout << fmt::format("msph: {} measurement(s) at {} snapshots of {} written to {}{}\n", measured.size(),
+                               files.size(), run_dir, out,
+                               skipped.empty() ? "" : "; skipped (they need every step, see summary.json): " + skipped);
       return 0;
     });
   });

@@ -17,6 +17,15 @@ struct RunOptions {
 };
 
 int run_command(const std::string& scene_file, const RunOptions& opt);
+// Evaluates the measurements of a finished (or stopped) run again on each of its snapshots, with
+// this program's measurement code: the run's resolved scene (RUN/scene.toml) is built, each
+// snapshot is loaded into its state in time order and every measurement is sampled on it and
+// reported. Writes a JSON array with one object per snapshot (t_s, step, then the summary.json keys
+// of the measurements) to out_file (default RUN/snapshot_measures.json). Measurements of a
+// probe's history (Measurement::needs_every_step) are skipped; times a state measurement records
+// (the spall zone's first-spall times) are those of the first snapshot that shows the event. The
+// figures of the final snapshot equal the run's own summary.json (test_glass_impact).
+int measure_command(const std::string& run_dir, const std::string& out_file);
 int check_command(const std::string& scene_file, const std::vector<std::string>& overrides);
 int kernels_command(bool swegle = false);
 // Writes the scene-key reference (Markdown) to out_file ("-" or empty: stdout).

@@ -44,6 +44,11 @@ int main(int argc, char** argv) {
   check->add_option("scene", check_scene, "scene file (TOML)")->required();
   check->add_option("--set", check_sets, "override a scene key: key.path=value (repeatable)");
 
+  std::string measure_run, measure_out;
+  auto* measure = app.add_subcommand("measure", "evaluate a run's measurements again at each of its snapshots");
+  measure->add_option("run", measure_run, "output folder of an msph run")->required();
+  measure->add_option("--out", measure_out, "write here instead of RUN/snapshot_measures.json");
+
   auto* kernels = app.add_subcommand("kernels", "print the kernel table");
   bool swegle = false;
   kernels->add_flag("--swegle", swegle, "print Swegle's tensile-instability criterion per kernel and h/dx instead");
@@ -76,10 +81,10 @@ int main(int argc, char** argv) {
   reference->add_option("--out", reference_out, "write to this file instead of stdout");
 
   {
-    const std::vector<std::string> commands = {"run", "check", "kernels", "verify", "sweep", "scene-reference"};
+    const std::vector<std::string> commands = {"run", "check", "measure", "kernels", "verify", "sweep", "scene-reference"};
     if (argc > 1 && argv[1][0] != '-' && std::find(commands.begin(), commands.end(), std::string(argv[1])) == commands.end()) {
       std::cerr << "msph: command line: unknown command '" << argv[1]
-                << "'; allowed: run, check, kernels, verify, sweep, scene-reference (see msph --help)\n";
+                << "'; allowed: run, check, measure, kernels, verify, sweep, scene-reference (see msph --help)\n";
       return 2;
     }
   }
@@ -96,6 +101,7 @@ int main(int argc, char** argv) {
   }
   if (*run) return msph::run_command(run_scene, ro);
   if (*check) return msph::check_command(check_scene, check_sets);
+  if (*measure) return msph::measure_command(measure_run, measure_out);
   if (*kernels) return msph::kernels_command(swegle);
   if (*verify) return msph::verify_command(vo);
   if (*reference) return msph::scene_reference_command(reference_out);

@@ -14,6 +14,10 @@ class Measurement {
   virtual ~Measurement() = default;
   virtual std::string name() const = 0;
   virtual void sample(const ParticleState<Dim>& s, double t) = 0;
+  // True when the figures come from a history sampled after every step (a probe's peaks,
+  // periods, arrival times), which the snapshots of a finished run cannot rebuild (`msph
+  // measure` skips it); false when they are figures of the state at the time of the report.
+  virtual bool needs_every_step() const { return false; }
   virtual void on_reorder(const ParticleState<Dim>& /*s*/) {}
   // Adds the measured figures to the summary (flat keys such as wave_speed_m_s).
   virtual void report(JsonObject& summary) const = 0;

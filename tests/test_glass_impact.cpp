@@ -16,6 +16,8 @@
 // MSPH (conservative form, orders 1 and 2) to 0.8 us: the same energy bound (that form conserves
 // exactly up to the time integration; the strong form gains 62 % in 0.5 us here) and the same
 // window for the back-surface spall.
+// `msph measure` on the quick run's snapshots: the final snapshot gives the summary's figures of
+// the state to the digit, the first-spall times within one snapshot interval after the run's.
 // The spall-zone measures (verification/glass_impact/spall_zone_measurement.hpp) on a constructed
 // pair of surface layers whose spalled and D = 1 particles are placed by hand: every diameter,
 // run radius, line count and line time follows from the definitions in that header.
@@ -23,12 +25,23 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <regex>
 
 #include "core/output/json_writer.hpp"
 #include "test_support.hpp"
 #include "verification/glass_impact/spall_zone_measurement.hpp"
 
 using namespace msph;
+
+namespace {
+// The JSON text of the value under "key" (first occurrence): a number, null, true / false or a
+// flat array; empty when the key is absent.
+std::string json_value_text(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\"\\s*:\\s*(\\[[^\\]]*\\]|[^,\\n}]+)");
+  std::smatch m;
+  return std::regex_search(json, m, re) ? m[1].str() : std::string();
+}
+}  // namespace
 
 BOOST_AUTO_TEST_CASE(quick_scene) {
   const auto dir = test::temp_dir("glass_quick");
@@ -52,6 +65,31 @@ BOOST_AUTO_TEST_CASE(quick_scene) {
                              << test::json_number(json, "incident_pressure_GPa") << " GPa");
   BOOST_TEST((std::isfinite(Dfs) && Dfs > 0.0));
   BOOST_TEST((std::isfinite(Dbs) && Dbs > 0.0));
+
+  // msph measure: the run's measurements evaluated again on its snapshots (every 0.5 us). The
+  // last snapshot is the final state, so every figure of the state must be the summary's, value
+  // for value; a first-spall time is that of the first snapshot showing it, so it lies at or
+  // after the run's own and less than one snapshot interval later; the probes' histories
+  // (back arrival, incident pressure) cannot be rebuilt from snapshots and are left out.
+  BOOST_REQUIRE_MESSAGE(test::run_msph("measure " + dir.string(), &err) == 0, err);
+  const std::string all = test::read_text(dir / "snapshot_measures.json");
+  const std::string last = all.substr(all.rfind("\n{"));
+  BOOST_TEST(json_value_text(last, "t_s") == json_value_text(json, "end_time_s"));
+  for (const char* side : {"front", "back"}) {
+    for (const char* key : {"_spall_diameter_mm", "_failed_diameter_mm", "_spalled_radius_mm", "_spall_lines",
+                            "_spall_line_radii_mm", "_failed_radius_mm", "_failed_lines", "_failed_line_radii_mm"}) {
+      const std::string k = std::string(side) + key;
+      BOOST_TEST(!json_value_text(json, k).empty(), k);
+      BOOST_TEST(json_value_text(last, k) == json_value_text(json, k), k);
+    }
+    const std::string k = std::string(side) + "_spall_initiation_us";
+    const double t_run = test::json_number(json, k), t_snap = test::json_number(last, k);
+    BOOST_TEST((t_snap >= t_run && t_snap < t_run + 0.5 + 1e-3), k << ": " << t_snap << " us from snapshots, " << t_run << " us in the run");
+  }
+  BOOST_TEST(json_value_text(last, "perforated") == json_value_text(json, "perforated"));
+  BOOST_TEST(json_value_text(last, "hole_diameter_mm") == json_value_text(json, "hole_diameter_mm"));
+  BOOST_TEST(last.find("back_arrival") == std::string::npos);
+  BOOST_TEST(last.find("incident_pressure") == std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(wave_arrival_at_distribution_1_spacing) {

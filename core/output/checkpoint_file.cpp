@@ -8,6 +8,7 @@
 #include <hdf5.h>
 
 #include "core/output/atomic_file.hpp"
+#include "core/output/hdf5_handle.hpp"
 
 namespace msph {
 
@@ -26,30 +27,8 @@ struct Fnv1a {
   }
 };
 
-// Closes an HDF5 handle on scope exit.
-struct Handle {
-  hid_t id;
-  herr_t (*close)(hid_t);
-  ~Handle() {
-    if (id >= 0) close(id);
-  }
-};
-
-// Silences HDF5's own error printing while a checkpoint is read (failures become CheckpointError).
-struct QuietHdf5 {
-  H5E_auto2_t func = nullptr;
-  void* data = nullptr;
-  QuietHdf5() {
-    H5Eget_auto2(H5E_DEFAULT, &func, &data);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func, data); }
-};
-
-herr_t collect_name(hid_t, const char* name, const H5L_info_t*, void* out) {
-  static_cast<std::vector<std::string>*>(out)->emplace_back(name);
-  return 0;
-}
+using hdf5::Handle;
+using hdf5::collect_name;
 
 }  // namespace
 
@@ -165,7 +144,7 @@ void CheckpointData::write(const std::string& path) const {
 
 CheckpointData CheckpointData::read(const std::string& path) {
   if (!std::filesystem::exists(path)) throw CheckpointError(fmt::format("no checkpoint {}", path));
-  QuietHdf5 quiet;
+  hdf5::Quiet quiet;
   const std::string bad = fmt::format("checkpoint {} is unreadable (truncated or corrupted)", path);
   Handle file{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
   if (file.id < 0) throw CheckpointError(bad + ": HDF5 cannot open it");

@@ -13,6 +13,7 @@
 #include <hdf5.h>
 
 #include "core/output/atomic_file.hpp"
+#include "core/output/snapshot_fields.hpp"
 
 namespace msph {
 
@@ -217,15 +218,7 @@ SnapshotWriter::Entry SnapshotWriter::write_file(const ParticleState<Dim>& s, do
       f.dataset(name, v.data(), n);
       e.fields.push_back({name, 1, true});
     };
-    vec("position", s.x);
-    vec("velocity", s.v);
-    vec("initial_position", s.x0);
-    scalar("mass", s.m);
-    scalar("density", s.rho);
-    scalar("internal_energy", s.e);
-    scalar("pressure", s.p);
-    scalar("sound_speed", s.cs);
-    scalar("smoothing_length", s.h);
+    for_each_snapshot_field(s, vec, scalar);
     integer("body", as_int32(s.body));
     integer("material", as_int32(s.material));
     integer("id", as_int32(s.id));

@@ -13,6 +13,7 @@ class InterfaceStressMeasurement final : public Measurement<Dim> {
  public:
   InterfaceStressMeasurement(ProbeAverage<Dim> probe, double theory) : probe_(std::move(probe)), theory_(theory) {}
   std::string name() const override { return "interface_stress"; }
+  bool needs_every_step() const override { return true; }  // a history of a probe
   void sample(const ParticleState<Dim>& s, double t) override { probe_.sample(s, t); }
   void on_reorder(const ParticleState<Dim>& s) override { probe_.on_reorder(s); }
   void save(CheckpointData& c, const std::string& prefix) const override { probe_.save(c, prefix); }

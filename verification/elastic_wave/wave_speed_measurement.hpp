@@ -26,6 +26,7 @@ class WaveSpeedMeasurement final : public Measurement<Dim> {
     dir_ = (probe_[1].x0 - probe_[0].x0).normalized();
   }
   std::string name() const override { return "wave_speed"; }
+  bool needs_every_step() const override { return true; }  // a history of a probe
 
   void sample(const ParticleState<Dim>& s, double t) override {
     const double threshold = fraction_ * amplitude_;

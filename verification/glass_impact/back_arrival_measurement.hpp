@@ -36,6 +36,7 @@ class BackArrivalMeasurement final : public Measurement<Dim> {
   BackArrivalMeasurement(ProbeAverage<Dim> top, ProbeAverage<Dim> back, double back_surface, double theory)
       : top_(std::move(top)), back_(std::move(back)), back_surface_(back_surface), theory_(theory) {}
   std::string name() const override { return "back_arrival"; }
+  bool needs_every_step() const override { return true; }  // a history of a probe
   void sample(const ParticleState<Dim>& s, double t) override {
     t_.push_back(t);
     p_top_.push_back(top_.value(s));

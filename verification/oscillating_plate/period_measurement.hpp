@@ -20,6 +20,7 @@ class PeriodMeasurement final : public Measurement<Dim> {
     index_ = index_of_id(s, id_);
   }
   std::string name() const override { return "period"; }
+  bool needs_every_step() const override { return true; }  // a history of a probe
   void sample(const ParticleState<Dim>& s, double t) override {
     const double v = s.v[index_][a_];
     if (have_last_ && ((last_v_ > 0.0 && v <= 0.0) || (last_v_ < 0.0 && v >= 0.0)) && v != last_v_)

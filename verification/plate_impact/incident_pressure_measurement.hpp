@@ -17,6 +17,7 @@ class IncidentPressureMeasurement final : public Measurement<Dim> {
   IncidentPressureMeasurement(ProbeAverage<Dim> probe, double theory, bool peak = false)
       : probe_(std::move(probe)), theory_(theory), peak_(peak) {}
   std::string name() const override { return "incident_pressure"; }
+  bool needs_every_step() const override { return true; }  // a history of a probe
   void sample(const ParticleState<Dim>& s, double t) override { probe_.sample(s, t); }
   void on_reorder(const ParticleState<Dim>& s) override { probe_.on_reorder(s); }
   void save(CheckpointData& c, const std::string& prefix) const override { probe_.save(c, prefix); }

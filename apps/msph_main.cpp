@@ -5,12 +5,26 @@
 
 #include <CLI/CLI.hpp>
 #include <hdf5.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "apps/commands.hpp"
 #include "apps/sweep_command.hpp"
 #include "apps/verify_command.hpp"
 
 int main(int argc, char** argv) {
+#if defined(__GLIBC__)
+  // Arrays of 256 KiB and more come from mmap and go back to the system when freed. glibc's
+  // default threshold rises (up to 32 MiB) each time such a block is freed, after which the
+  // particle arrays, neighbour lists and scratch of a run are carved from the heap, whose freed
+  // holes it keeps: distribution 2 of the glass impact grew from 332 to 366 MB of RSS between 7.5
+  // and 15 us that way (heap 237 MB). A fixed threshold also switches that rise off. Distribution 1
+  // to 1 us, 1 thread: RSS at the end 117.7 MB against 129.2 MB, peak 124.6 against 125.9 MiB,
+  // the same speed (2.57e5 against 2.55e5 particle-steps/s) and the same results (allocation does
+  // not enter the arithmetic). bench/README.md, memory.
+  mallopt(M_MMAP_THRESHOLD, 256 * 1024);
+#endif
   // No HDF5 clean-up at exit: every file the program writes is closed explicitly, and HDF5 1.10's
   // clean-up crashes (SIGSEGV) on a file whose close failed on a full disk, which would turn the
   // reported write error (exit status 2) into a signal (tests/bad_input: disk_full_inside_hdf5).

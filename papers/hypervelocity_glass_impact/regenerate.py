@@ -29,6 +29,7 @@ import msph_results  # noqa: E402
 # The paper's numbers (Tables 3 and 4, sections 3.2-3.4).
 TABLE3 = {"d1": (100958, 0.65, 6.88, 8.3, 2.8), "d2": (207035, 0.36, 6.74, 7.9, 2.6),
           "d3": (259090, 0.28, 6.72, 8.2, 2.6)}  # particles, dt_min ns, D_fs, D_bs, D_c (mm)
+TABLE3["graded"] = TABLE3["d2"]  # graded.toml keeps distribution 2's spacings where it fractures: its target
 TABLE4 = {"d1": (2, 1.1, 2.04, 4, 0.4, 2.75), "d2": (2, 1.1, 2.07, 4, 0.4, 2.65),
           "d3": (2, 1.1, 2.06, 4, 0.4, 2.8)}  # front: lines, t_init us, radius mm; back: same
 PAPER_ARRIVAL_US, PAPER_SPEED_KMS, PAPER_CL_KMS = 0.32, 6.25, 6.21
@@ -91,7 +92,8 @@ def run_summary(run_dir):
     """summary.json of a completed run. A run still going or stopped has none: then the last entry
     of `msph measure RUN_DIR`'s snapshot_measures.json (the state measures at its latest snapshot),
     with end_time_s that snapshot's time, dt_min_s the smallest step in series.csv.tmp, the
-    particles of that snapshot, and unfinished = True; None when neither exists."""
+    particles of that snapshot (where the folder has them), and unfinished = True; None when
+    neither exists."""
     d = Path(run_dir)
     if (d / "summary.json").is_file():
         return msph_results.read_summary(d)
@@ -105,8 +107,9 @@ def run_summary(run_dir):
             next(f)
             steps = [float(row.split(",")[1]) for row in f if row.strip()]
         s["dt_min_s"] = min(x for x in steps if x > 0.0)
-    last = msph_results.nearest_snapshot(d, s["t_s"])[2]
-    s["particles"] = len(msph_results.read_snapshot(last, ["id"])["id"])
+    if (d / "snapshots").is_dir():  # absent in the results kept in the repo (verification/glass_impact/results)
+        last = msph_results.nearest_snapshot(d, s["t_s"])[2]
+        s["particles"] = len(msph_results.read_snapshot(last, ["id"])["id"])
     return s
 
 
@@ -148,7 +151,7 @@ def main():
         errs = " / ".join(pct(x, y) for x, y in zip((dfs, dbs, dc), p[2:])) if p else "-"
         ffs, fbs = s.get("front_failed_diameter_mm"), s.get("back_failed_diameter_mm")
         ferrs = " / ".join(pct(x, y) for x, y in zip((ffs, fbs), p[2:4])) if p else "-"
-        L.append(f"| {n} | {method_label(runs[n])} | {fmt(s.get('end_time_s', 0) * 1e6)} | {s.get('particles')} | {fmt(s.get('dt_min_s', 0) * 1e9)} | "
+        L.append(f"| {n} | {method_label(runs[n])} | {fmt(s.get('end_time_s', 0) * 1e6)} | {fmt(s.get('particles'))} | {fmt(s['dt_min_s'] * 1e9 if s.get('dt_min_s') else None)} | "
                  f"{fmt(dfs)} | {fmt(dbs)} | {fmt(dc)} | {s.get('perforated')} | "
                  f"{'%s / %s / %s' % p[2:] if p else '-'} | {errs} | {fmt(ffs)} / {fmt(fbs)} | {ferrs} |")
     L += ["", "## Table 4 (paper: front 2 lines, initiation 1.1 us, spalled radius ~2.06 mm; back 4 lines, 0.4 us, ~2.7 mm)", "",

@@ -151,7 +151,7 @@ def main():
         errs = " / ".join(pct(x, y) for x, y in zip((dfs, dbs, dc), p[2:])) if p else "-"
         ffs, fbs = s.get("front_failed_diameter_mm"), s.get("back_failed_diameter_mm")
         ferrs = " / ".join(pct(x, y) for x, y in zip((ffs, fbs), p[2:4])) if p else "-"
-        L.append(f"| {n} | {method_label(runs[n])} | {fmt(s.get('end_time_s', 0) * 1e6)} | {fmt(s.get('particles'))} | {fmt(s['dt_min_s'] * 1e9 if s.get('dt_min_s') else None)} | "
+        L.append(f"| {n} | {method_label(runs[n])} | {fmt(s.get('end_time_s', 0) * 1e6)} | {s['particles'] if s.get('particles') is not None else '-'} | {fmt(s['dt_min_s'] * 1e9 if s.get('dt_min_s') else None)} | "
                  f"{fmt(dfs)} | {fmt(dbs)} | {fmt(dc)} | {s.get('perforated')} | "
                  f"{'%s / %s / %s' % p[2:] if p else '-'} | {errs} | {fmt(ffs)} / {fmt(fbs)} | {ferrs} |")
     L += ["", "## Table 4 (paper: front 2 lines, initiation 1.1 us, spalled radius ~2.06 mm; back 4 lines, 0.4 us, ~2.7 mm)", "",

@@ -25,14 +25,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Every scene under verification/ and bench/, except verify.toml (the verification list) and the
+// resolved scenes of recorded runs under a results/ folder (verification/glass_impact/results:
+// copies of a run folder's scene.toml, not examples).
 std::vector<std::string> example_scenes() {
   std::vector<std::string> out;
   for (const char* dir : {"verification", "bench"}) {
     const fs::path root = data_path(dir);
     if (!fs::is_directory(root)) continue;
-    for (const auto& e : fs::recursive_directory_iterator(root))
-      if (e.is_regular_file() && e.path().extension() == ".toml" && e.path().filename() != "verify.toml")
-        out.push_back(e.path().string());
+    for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
+      if (it->is_directory() && it->path().filename() == "results") {
+        it.disable_recursion_pending();
+        continue;
+      }
+      if (it->is_regular_file() && it->path().extension() == ".toml" && it->path().filename() != "verify.toml")
+        out.push_back(it->path().string());
+    }
   }
   std::sort(out.begin(), out.end());
   return out;

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Every example scene of the repository passes `msph check` (validation, particle generation,
+# Every example scene of the repository (not the recorded runs' scenes under a results/ folder)
+# passes `msph check` (validation, particle generation,
 # the first neighbour search and time-step vote), and docs/scenes.md is what
 # `msph scene-reference` generates now (the reference and the validator cannot drift).
 # Usage: check_example_scenes.sh MSPH_EXECUTABLE SOURCE_DIR
@@ -14,7 +15,7 @@ while IFS= read -r scene; do
     exit 1
   fi
   n=$((n + 1))
-done < <(find "$src/verification" "$src/bench" -name '*.toml' ! -name verify.toml | sort)
+done < <(find "$src/verification" "$src/bench" -type d -name results -prune -o -name '*.toml' ! -name verify.toml -print | sort)
 echo "$n example scenes pass msph check"
 [ "$n" -ge 15 ] || { echo "FAIL: expected at least 15 example scenes, found $n"; exit 1; }
 tmp=$(mktemp)

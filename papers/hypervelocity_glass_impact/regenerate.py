@@ -15,6 +15,7 @@ reported with its end time: its spall measures are not the paper's 30 us values.
 not finished (no summary.json) is read from `msph measure RUN_DIR`'s snapshot_measures.json.
 """
 import argparse
+import json
 import math
 import os
 import subprocess
@@ -99,7 +100,6 @@ def run_summary(run_dir):
         return msph_results.read_summary(d)
     if not (d / "snapshot_measures.json").is_file():
         return None
-    import json
     s = dict(json.loads((d / "snapshot_measures.json").read_text())[-1])
     s["end_time_s"], s["unfinished"] = s["t_s"], True
     if (d / "series.csv.tmp").is_file():

@@ -1,7 +1,9 @@
 #include "core/integrator.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
+#include <utility>
 
 namespace msph {
 
@@ -69,15 +71,21 @@ class Leapfrog final : public Integrator<Dim> {
  public:
   std::string name() const override { return "leapfrog"; }
   int evaluations_per_step() const override { return 2; }
+  // Kick-drift-kick. Both evaluations of a step write the same Rates (each is used at once);
+  // only the acceleration of the second is kept for the next step's first kick, in dv_. A
+  // second full Rates for it held dx, drho, de and the 3x3 dS besides: 104 B per particle in
+  // 2D (issue #8's memory target), for the same bits.
   void step(ParticleState<Dim>& s, PackageList<Dim>& pk, double t, double dt) override {
-    this->ensure_buffers(s, 2, false);
-    Rates<Dim>& a = this->r_[0];  // accelerations at the start of the step (kept from the last)
-    Rates<Dim>& d = this->r_[1];  // deformation rates with the half-step velocity
-    if (!valid_ || a.dv.size() != s.size()) this->evaluate(s, pk, t, a);
+    this->ensure_buffers(s, 1, false);
+    Rates<Dim>& d = this->r_[0];  // each evaluation's rates in turn
+    if (!valid_ || dv_.size() != s.size()) {
+      this->evaluate(s, pk, t, d);
+      std::swap(dv_, d.dv);
+    }
     const std::size_t n = s.size();
-    kick(s, a, 0.5 * dt);
+    kick(s, dv_, 0.5 * dt);
     this->finish(s, pk, t + 0.5 * dt, 0.5 * dt, true);
-    this->evaluate(s, pk, t + 0.5 * dt, d);
+    this->evaluate(s, pk, t + 0.5 * dt, d);  // deformation rates with the half-step velocity
     auto f = s.evolved();
     auto g = d.spans();
 #pragma omp parallel for schedule(static)
@@ -91,44 +99,44 @@ class Leapfrog final : public Integrator<Dim> {
       for (std::size_t i = 0; i < m; ++i) y[i] += w * k[i];
     }
     this->finish(s, pk, t + dt, dt);
-    this->evaluate(s, pk, t + dt, a);
-    kick(s, a, 0.5 * dt);
+    Rates<Dim>& a = d;
+    this->evaluate(s, pk, t + dt, a);  // accelerations at the end of the step
+    kick(s, a.dv, 0.5 * dt);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) s.e[i] += 0.5 * dt * a.de[i];
     this->finish(s, pk, t + dt, 0.5 * dt, true);
+    std::swap(dv_, a.dv);  // a.dv is zeroed by the next evaluation
     valid_ = true;
   }
-  void on_reorder(const std::vector<Index>& order) override {
-    if (!valid_) return;
-    std::vector<Vec<Dim>> sv;
-    permute(this->r_[0].dv, order, sv);
+  void on_reorder(const ParticleOrder& order) override {
+    if (valid_) order.apply(dv_);
   }
   // The acceleration a^{n+1} kept for the next step's first kick (without it a restarted run
   // would evaluate it again with v^{n+1}, which the viscosity sees: not bit-identical).
   void save(CheckpointData& c) const override {
     Integrator<Dim>::save(c);
     c.put_integer("integrator.leapfrog_valid", valid_ ? 1 : 0);
-    if (valid_) c.put_view("integrator.leapfrog_dv", this->r_[0].dv.empty() ? nullptr : this->r_[0].dv[0].data(), Dim * this->r_[0].dv.size());
+    if (valid_) c.put_view("integrator.leapfrog_dv", dv_.empty() ? nullptr : dv_[0].data(), Dim * dv_.size());
   }
   void restore(const CheckpointData& c) override {
     Integrator<Dim>::restore(c);
     valid_ = c.integer("integrator.leapfrog_valid") != 0;
-    if (this->r_.size() < 2) this->r_.resize(2);
     if (valid_) {
       const auto& d = c.doubles("integrator.leapfrog_dv");
       if (d.size() % Dim != 0) throw CheckpointError("checkpoint entry 'integrator.leapfrog_dv' has a bad length");
-      this->r_[0].dv.resize(d.size() / Dim);
-      std::copy(d.begin(), d.end(), this->r_[0].dv.empty() ? nullptr : this->r_[0].dv[0].data());
+      dv_.resize(d.size() / Dim);
+      std::copy(d.begin(), d.end(), dv_.empty() ? nullptr : dv_[0].data());
     }
   }
 
  private:
-  static void kick(ParticleState<Dim>& s, const Rates<Dim>& a, double h) {
+  static void kick(ParticleState<Dim>& s, const std::vector<Vec<Dim>>& dv, double h) {
     const std::size_t n = s.size();
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) s.v[i] += h * a.dv[i];
+    for (std::size_t i = 0; i < n; ++i) s.v[i] += h * dv[i];
   }
   bool valid_ = false;
+  std::vector<Vec<Dim>> dv_;  // a^{n+1} of the last step (the next step's first kick)
 };
 
 template <int Dim>
@@ -212,17 +220,14 @@ class PredictEvaluateCorrect final : public Integrator<Dim> {
     this->finish(s, pk, t + dt, dt);
     valid_ = true;
   }
-  void on_reorder(const std::vector<Index>& order) override {
+  void on_reorder(const ParticleOrder& order) override {
     if (!valid_) return;
     Rates<Dim>& r = this->r_[0];
-    std::vector<Vec<Dim>> sv;
-    std::vector<double> sd;
-    std::vector<Mat3> sm;
-    permute(r.dx, order, sv);
-    permute(r.dv, order, sv);
-    permute(r.drho, order, sd);
-    permute(r.de, order, sd);
-    permute(r.dS, order, sm);
+    order.apply(r.dx);
+    order.apply(r.dv);
+    order.apply(r.drho);
+    order.apply(r.de);
+    order.apply(r.dS);
   }
   // The midpoint rates kept for the next predictor (a restart without them would not be
   // bit-identical).

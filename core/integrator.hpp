@@ -44,13 +44,11 @@ class Integrator {
   // Advances state from t to t + dt.
   virtual void step(ParticleState<Dim>& state, PackageList<Dim>& packages, double t, double dt) = 0;
   // The particle order changed: permute or forget any rates kept between steps.
-  virtual void on_reorder(const std::vector<Index>& /*order*/) {}
+  virtual void on_reorder(const ParticleOrder& /*order*/) {}
   // Checkpoints: the evaluation count and whatever rates the integrator carries from one step
   // to the next (leapfrog: the acceleration of the last evaluation).
   virtual void save(CheckpointData& c) const { c.put_integer("integrator.evaluations", static_cast<std::int64_t>(evaluations_)); }
   virtual void restore(const CheckpointData& c) { evaluations_ = static_cast<std::size_t>(c.integer("integrator.evaluations")); }
-  // Rates of the last evaluation (valid after step()).
-  const Rates<Dim>& rates() const { return r_[0]; }
   std::size_t evaluations() const { return evaluations_; }
 
   static std::unique_ptr<Integrator> make(const std::string& name);

@@ -72,7 +72,7 @@ class NeighbourSearch final : public Package<Dim> {
   // Cell searches made so far (every evaluation without a skin).
   std::size_t builds() const { return builds_; }
 
-  void on_reorder(const std::vector<Index>& /*order*/) override { valid_ = false; }
+  void on_reorder(const ParticleOrder& /*order*/) override { valid_ = false; }
 
   // Bodies that meet through a contact model rather than the SPH sums (scheme.contact =
   // "penalty"): list() then keeps the pairs of one body (and the ghosts of that body), and
@@ -309,17 +309,19 @@ class NeighbourSearch final : public Package<Dim> {
  public:
   // Particle order by cell of the current positions and smoothing lengths, real particles only
   // (for ParticleState::reorder): a function of the state alone, so that runs with and without
-  // a skin, and restarted runs, reorder alike.
-  std::vector<Index> cell_order(const ParticleState<Dim>& s) {
-    order_cells_.build(s.x, s.h, kappa_, domain_);
-    return order_cells_.cell_order();
+  // a skin, and restarted runs, reorder alike. Its cell list is built for the occasion and
+  // freed (kept as a member it held about 32 B per particle between the reorderings).
+  std::vector<Index> cell_order(const ParticleState<Dim>& s) const {
+    CellList<Dim> cells;
+    cells.build(s.x, s.h, kappa_, domain_);
+    return cells.cell_order();
   }
 
  private:
   Domain<Dim> domain_;
   double kappa_;
   std::vector<MirrorPlane> planes_;
-  CellList<Dim> cells_, order_cells_;
+  CellList<Dim> cells_;
   NeighbourList list_, contact_, same_, candidates_;
   bool separate_bodies_ = false;
   std::size_t n_ = 0;

@@ -35,7 +35,7 @@ class Package {
   virtual void finish_stage(ParticleState<Dim>& /*state*/, double /*t*/, double /*dt*/, bool /*kick_only*/) {}
   virtual TimeStepVote vote_dt(const ParticleState<Dim>& /*state*/) const { return {}; }
   // Called when the particle order changes (see ParticleState::reorder).
-  virtual void on_reorder(const std::vector<Index>& /*order*/) {}
+  virtual void on_reorder(const ParticleOrder& /*order*/) {}
 
   // Extra series.csv columns of this package (names once, values at each series row).
   virtual void series_header(std::vector<std::string>& /*names*/) const {}

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/particle_order.hpp"
 #include "core/types.hpp"
 
 namespace msph {
@@ -29,14 +30,6 @@ std::size_t doubles_per(const std::vector<T>&) {
 template <class T>
 FieldSpan span_of(std::vector<T>& v) {
   return {reinterpret_cast<double*>(v.data()), v.size() * doubles_per(v)};
-}
-
-template <class T>
-void permute(std::vector<T>& v, const std::vector<Index>& order, std::vector<T>& scratch) {
-  if (v.empty()) return;
-  scratch.resize(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = v[order[k]];
-  v.swap(scratch);
 }
 
 template <int Dim>
@@ -108,31 +101,25 @@ struct ParticleState {
     return s;
   }
 
-  // Reorders every allocated field: new position k holds old particle order[k]. An order shorter
-  // than size() drops the particles it does not name.
-  void reorder(const std::vector<Index>& order) {
-    std::vector<Vec<Dim>> sv;
-    std::vector<double> sd;
-    std::vector<std::uint16_t> su;
-    std::vector<Index> si;
-    std::vector<Mat3> sm;
-    permute(x, order, sv);
-    permute(v, order, sv);
-    permute(x0, order, sv);
-    permute(m, order, sd);
-    permute(rho, order, sd);
-    permute(e, order, sd);
-    permute(h, order, sd);
-    permute(p, order, sd);
-    permute(cs, order, sd);
-    permute(body, order, su);
-    permute(material, order, su);
-    permute(id, order, si);
-    permute(S, order, sm);
-    permute(L, order, sm);
-    for (auto& [name, f] : internal) permute(f, order, sd);
-    std::vector<std::uint8_t> sr;
-    permute(removal, order, sr);
+  // Renumbers every allocated field in place (core/particle_order.hpp): new position k holds
+  // old particle order[k]; particles the order leaves out are dropped.
+  void reorder(const ParticleOrder& order) {
+    order.apply(x);
+    order.apply(v);
+    order.apply(x0);
+    order.apply(m);
+    order.apply(rho);
+    order.apply(e);
+    order.apply(h);
+    order.apply(p);
+    order.apply(cs);
+    order.apply(body);
+    order.apply(material);
+    order.apply(id);
+    order.apply(S);
+    order.apply(L);
+    for (auto& [name, f] : internal) order.apply(f);
+    order.apply(removal);
   }
 };
 

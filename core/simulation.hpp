@@ -158,10 +158,10 @@ struct Simulation {
       }
     }
     state.pending_removals = 0;
-    apply_order(keep);
+    apply_order(ParticleOrder(std::move(keep), state.size()));
   }
 
-  void apply_order(const std::vector<Index>& order) {
+  void apply_order(const ParticleOrder& order) {
     state.reorder(order);
     for (auto& p : packages) p->on_reorder(order);
     integrator->on_reorder(order);
@@ -170,7 +170,7 @@ struct Simulation {
 
   // Reorders by the cells of the current positions (NeighbourSearch::cell_order).
   void reorder() {
-    apply_order(neighbours->cell_order(state));
+    apply_order(ParticleOrder(neighbours->cell_order(state), state.size()));
   }
 
   // Guarded runs (core/run_guard.hpp), checkpoints and restart.

@@ -36,7 +36,7 @@ class VelocityBoundary final : public Package<Dim> {
       for (int a = 0; a < Dim; ++a)
         if (fixed_[a]) s.v[i][a] = v_[a];
   }
-  void on_reorder(const std::vector<Index>& /*order*/) override { index_.clear(); }
+  void on_reorder(const ParticleOrder& /*order*/) override { index_.clear(); }
   std::size_t count() const { return ids_.size(); }
 
  private:

@@ -47,10 +47,11 @@ void load_snapshot(ParticleState<Dim>& s, const Snapshot& snap) {
     const auto it = where.find(static_cast<Index>(id[k]));
     if (it == where.end())
       throw std::runtime_error(snap.path + ": particle id " + std::to_string(static_cast<long long>(id[k])) +
-                               " is not in the run's state (a snapshot of another scene?)");
+                               " is not in the run's state, or appears twice (a snapshot of another scene?)");
     order[k] = static_cast<Index>(it->second);
+    where.erase(it);
   }
-  s.reorder(order);
+  s.reorder(ParticleOrder(std::move(order), s.size()));
   auto vectors = [&](const std::string& name, std::vector<Vec<Dim>>& v) {
     const std::vector<double>& d = snap.field(name, 3);
     for (std::size_t i = 0; i < snap.n; ++i)

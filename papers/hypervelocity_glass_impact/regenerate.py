@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Regenerates this project's versions of the reference paper's tables and figures from msph run
 folders (the paper: hypervelocity impact of a 0.5 mm steel sphere on a 2 mm fused-silica plate,
 ../../../shared/seeds/hypervelocity_impact_steel_microsphere_glass.txt).
@@ -196,8 +196,12 @@ def main():
         print(f"regenerate: no {sweep}/sweep.csv: Figs. 4-7 skipped (run verification/glass_impact/speed_sweep.sh)")
 
     # Fig. 8: ParaView where it renders, else the matplotlib plot
-    fig8 = Path(a.fig8) if a.fig8 else (list(runs.values())[-1] if runs else None)
-    if fig8 is not None:
+    # (default: the last run given that has snapshots; the folders kept in results/ have none)
+    with_snapshots = [Path(r) for r in runs.values() if (Path(r) / "snapshots.xdmf").exists()]
+    fig8 = Path(a.fig8) if a.fig8 else (with_snapshots[-1] if with_snapshots else None)
+    if fig8 is None:
+        print("regenerate: no run with snapshots given: Fig. 8 skipped")
+    else:
         png = out / "fig8_damage.png"
         render = ROOT / "verification" / "common" / "render_damage.sh"
         ok = False

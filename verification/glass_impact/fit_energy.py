@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Least-squares fit D_fs = a E_k^b over the completed points of a speed sweep (section 3.4 of
 the reference paper, Eq. 9: a = 6.4012, b = 0.0895, D in mm, E in J).
 

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Snapshots of the glass plate's damage in the manner of the reference paper's Fig. 8: the
 central 10 mm (r < 5 mm) of the 2 mm plate, spalled particles black (failed = 1), JH-2-damaged
 grey (damage > 0), intact light grey, steel red.

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Plots the CSV tables written by msph_material_curves (in the folder given, default this
 script's folder) to PNG: JH-2 strength of both glass sets and the Johnson-Cook flow stress of
 4340 steel. Debian's matplotlib: run with /usr/bin/python3."""

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Error against cost for the Pareto study (verification/pareto/pareto.sh, issue #8).
 
 Reads the sweep tables under OUT (elastic_wave/, taylor_bar/, glass_impact/ and

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Overlay the final profiles r(z) of Taylor bar runs (profile.csv + summary.json in each run
 folder, written by the taylor_bar measurement) with the initial bar and the experiment's final
 length (Johnson & Cook 1983: Lf / L0 = 0.885 for 4340 steel at 208 m/s).

@@ -110,10 +110,12 @@ class MsphScheme final : public Package<Dim> {
     for (int k = 0; k < correction_level_count; ++k)
       h.push_back("msph_" + std::string(correction_level_name(static_cast<CorrectionLevel>(k))));
     h.push_back("msph_surface");
+    if constexpr (Order == 2) h.push_back("msph_order2_too_strong");  // counted under msph_order1 too
   }
   void series_values(std::vector<double>& v) const override {
     for (int k = 0; k < correction_level_count; ++k) v.push_back(double(last_counts_.n[k]));
     v.push_back(double(surface_));
+    if constexpr (Order == 2) v.push_back(double(strong_));
   }
 
  private:
@@ -185,10 +187,11 @@ class MsphScheme final : public Package<Dim> {
     FallbackCounts counts;
     std::size_t fell = 0, fell_example = n;  // fell below the level asked for (guarded runs)
     std::size_t surface = 0;                 // the conservative form's surface count
+    std::size_t strong = 0;                  // order 2 refused by the strength test
 #pragma omp parallel
     {
       FallbackCounts local;
-      std::size_t local_fell = 0, local_example = n, local_surface = 0;
+      std::size_t local_fell = 0, local_example = n, local_surface = 0, local_strong = 0;
 #pragma omp for schedule(dynamic, 256)
       for (std::size_t i = 0; i < n; ++i) {
         const PackedFields fi = fe(i);
@@ -212,7 +215,8 @@ class MsphScheme final : public Package<Dim> {
             de_visc += 0.5 * mw * pij * vij.dot(gW);
           }
         }
-        typename Sys::GradientOperator* const Gi = conservative ? &G_[i] : nullptr;
+        typename Sys::GradientOperator G_local;  // the strong form's operator, for the strength test
+        typename Sys::GradientOperator* const Gi = conservative ? &G_[i] : (Order == 2 ? &G_local : nullptr);
         typename Sys::Result D;
         bool at_surface = false;
         if constexpr (Order == 2) {
@@ -237,7 +241,11 @@ class MsphScheme final : public Package<Dim> {
             local_example = std::min(local_example, i);
           }
         } else {
-          const CorrectionLevel got = sys.solve(PackedFields::Zero(), D, default_rcond_min, Gi);
+          CorrectionLevel got = sys.solve(PackedFields::Zero(), D, default_rcond_min, Gi);
+          if (got == CorrectionLevel::order2 && sys.order2_too_strong(order2_strength_ratio_max, *Gi, D)) {
+            got = CorrectionLevel::order1;
+            ++local_strong;
+          }
           local.add(got);
           if (got != (Order == 2 ? CorrectionLevel::order2 : CorrectionLevel::order1)) {
             ++local_fell;
@@ -286,12 +294,14 @@ class MsphScheme final : public Package<Dim> {
         fell += local_fell;
         fell_example = std::min(fell_example, local_example);
         surface += local_surface;
+        strong += local_strong;
       }
     }
     last_counts_ = counts;
     fell_ = fell;
     fell_example_ = fell_example;
     if (conservative) surface_ = surface;
+    strong_ = strong;
   }
 
   static Fields pack(const Vec<Dim>& v, const Mat<Dim>& sig) {
@@ -313,6 +323,21 @@ class MsphScheme final : public Package<Dim> {
   bool traction_free_ = true;
   std::size_t surface_ = 0;
   static constexpr double surface_kernel_sum = 0.9;  // below it a particle is at a free surface
+  // The order-2 strength test (stability of the explicit time step). An order-2 system can pass
+  // the condition test (rcond >= 1e-5) with a gradient operator whose weights are tens of times
+  // those of order 1: measured at distribution 1 of the glass impact (MSPH-2, conservative form),
+  // steel particles at the penetrating tip, next to the axis, reached h sum_j |w_ij| = 139 against
+  // 1.5-3.2 for every order-1 operator of the run, at rcond 3e-5. Such weights stiffen the
+  // discrete momentum equation far beyond what the Courant step h / c allows (its natural
+  // frequencies scale with c sum_j |w_ij|), and that run went non-finite within three steps at
+  // 0.569 us (verification/glass_impact/README.md, "MSPH at distribution 1"). So order 2 is
+  // refused, and order 1 used, where its operator is more than order2_strength_ratio_max times as
+  // strong as order 1's (TaylorSystem::strength, a cheap bound of the weights' sum). The ratio is
+  // 1 on any lattice symmetric about the particle; at distribution 1 (0.50-0.53 us) about 45 of
+  // 98,500 order-2 particles exceed 2, and every particle whose exact weight sums differ by more
+  // than 2x is among them. D and G are replaced by order 1's when refused.
+  static constexpr double order2_strength_ratio_max = 2.0;
+  std::size_t strong_ = 0;
   std::vector<std::uint8_t> surface_flag_;
 };
 

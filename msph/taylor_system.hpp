@@ -38,6 +38,7 @@
 // Round-off: B holds sum V f psi, so a field with a large constant part c loses about
 // log10(|c| / (|grad f| l)) digits in the gradient; such a caller may pass f_j - c and add c
 // to row 0 of D afterwards (exact: the column of the constant monomial is sum V psi).
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -204,6 +205,40 @@ class TaylorSystem {
       }
     }
     return false;
+  }
+
+  // Strength of a gradient operator G of this system (as solve_at returns it): the largest
+  // absolute row sum of its scaled form G~ (G~_m = G_m l^(1 - |m|), the inverse of unscale_operator),
+  // a dimensionless number. It bounds the weights: l sum_j |w_ij,a| <= sum_m |G~_am| c_m with
+  // c_m = sum_j V~_j |psi~_m(d_j)|, constants of order one for any support that is not empty, so a
+  // strength far above another level's means weights far above that level's. The weights set the
+  // stiffness of the discrete momentum equation, and so the stable explicit time step (which the
+  // Courant condition takes as h / c, i.e. weights of order 1 / h): see MsphScheme's
+  // order2_strength_ratio_max. On a lattice symmetric about i the order-2 and order-1 gradient
+  // rows are the same (odd and even moments decouple), so the two strengths are equal there.
+  double strength(const GradientOperator& G) const {
+    double s = 0.0;
+    for (int a = 0; a < Dim; ++a) {
+      double row = std::abs(G(a, 0)) * l_;
+      for (int m = 1; m < N1; ++m) row += std::abs(G(a, m));
+      if constexpr (Order == 2)
+        for (int m = N1; m < N; ++m) row += std::abs(G(a, m)) * inv_l_;
+      s = std::max(s, row);
+    }
+    return s;
+  }
+
+  // With G and D the order-2 operator and solution (fields passed as f_j - f_i): true, and G and D
+  // replaced by order 1's, when order 1 passes its condition test and strength(G) exceeds
+  // ratio_max times order 1's strength; false (G, D untouched) otherwise.
+  bool order2_too_strong(double ratio_max, GradientOperator& G, Result& D) const {
+    GradientOperator G1;
+    Result D1;
+    if (!solve_at(Level::order1, Fields::Zero(), D1, default_rcond_min, &G1)) return false;
+    if (!(strength(G) > ratio_max * strength(G1))) return false;
+    G = G1;
+    D = D1;
+    return true;
   }
 
   // Reciprocal 1-norm condition number of the scaled matrix of a level (the quantity compared with

@@ -649,6 +649,118 @@ BOOST_AUTO_TEST_CASE(nearly_collinear_set_is_rejected) {
   }
 }
 
+
+// The operator strength (TaylorSystem::strength) and the order-2 strength test
+// (TaylorSystem::order2_too_strong, used by MsphScheme against unstable order-2 operators).
+// Exact weights of a level's gradient operator: w_ij = G psi(x_j - x_i, h_ij) V_j.
+template <class Sys>
+Vec<2> weight_sums(const Sys& sys, const typename Sys::GradientOperator& G, const Particles<2>& p,
+                   const NeighbourList& nl, std::size_t i, typename Sys::Basis::Vector* c = nullptr) {
+  Vec<2> sum = Vec<2>::Zero();
+  if (c) c->setZero();
+  const double l = sys.length_scale();
+  for (const auto j : nl.row(i)) {
+    const Vec<2> d = p.x[j] - p.x[i];
+    typename Sys::Basis::Vector psi;
+    Sys::test_functions(d, 0.5 * (p.h[i] + p.h[j]), psi);
+    sum += Sys::weight(G, psi, p.V[j]).cwiseAbs();
+    if (c) {  // c_m = sum_j V~_j |psi~_m(d_j)|, psi~_m = l^(Dim + |m|) psi_m, V~ = V / l^Dim
+      for (int m = 0; m < Sys::N; ++m) {
+        const int order = m == 0 ? 0 : (m < Sys::N1 ? 1 : 2);
+        (*c)[m] += p.V[j] * std::abs(psi[m]) * std::pow(l, order);
+      }
+    }
+  }
+  return sum;
+}
+
+// On a regular lattice the support of an interior particle is symmetric about it, so the odd
+// and even moments of K decouple and the gradient rows of the order-2 and order-1 inverses are
+// the same: equal strengths, and order 2 is kept. On jittered blocks (30 %, boundaries
+// included) the strength bounds the exact weights: l sum_j |w_ij,a| <= sum_m |G~_am| c_m <=
+// strength(G) max_m c_m (the triangle inequality), at both levels.
+BOOST_AUTO_TEST_CASE(operator_strength_bounds_the_weights) {
+  using S = mk::CubicSpline;
+  using Sys = TaylorSystem<S, 2, 2, 1>;
+  const double dx = 1e-3;
+  auto fn = [](std::size_t) { return Sys::Fields::Zero(); };
+  {
+    std::mt19937 rng(1);
+    const Particles<2> p = block<2>(11, dx, Vec<2>::Zero(), 0.0, 0.0, 1.3, 0.0, rng);
+    const NeighbourList nl = neighbours(p, S::support, Domain<2>{});
+    const std::size_t i = 5 * 11 + 5;  // the centre
+    Sys sys;
+    assemble(sys, p, nl, Domain<2>{}, i, fn);
+    Sys::GradientOperator G2, G1;
+    Sys::Result D;
+    BOOST_TEST(sys.solve_at(CorrectionLevel::order2, Sys::Fields::Zero(), D, msph::default_rcond_min, &G2));
+    BOOST_TEST(sys.solve_at(CorrectionLevel::order1, Sys::Fields::Zero(), D, msph::default_rcond_min, &G1));
+    BOOST_TEST(std::abs(sys.strength(G2) / sys.strength(G1) - 1.0) <= 1e-12);
+    BOOST_TEST(!sys.order2_too_strong(2.0, G2, D));
+  }
+  std::mt19937 rng(7);
+  const Particles<2> p = block<2>(10, dx, Vec<2>::Zero(), 0.3, 0.2, 1.3, 0.1, rng);
+  const NeighbourList nl = neighbours(p, S::support, Domain<2>{});
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    Sys sys;
+    assemble(sys, p, nl, Domain<2>{}, i, fn);
+    for (const CorrectionLevel level : {CorrectionLevel::order2, CorrectionLevel::order1}) {
+      Sys::GradientOperator G;
+      Sys::Result D;
+      if (!sys.solve_at(level, Sys::Fields::Zero(), D, msph::default_rcond_min, &G)) continue;
+      Sys::Basis::Vector c;
+      const Vec<2> w = weight_sums(sys, G, p, nl, i, &c) * sys.length_scale();
+      BOOST_TEST(w.maxCoeff() <= sys.strength(G) * c.maxCoeff() * (1.0 + 1e-12));
+      ++checked;
+    }
+  }
+  BOOST_TEST(checked > p.size());
+}
+
+// Two full rows and a third-row particle of volume fraction vf: the third row alone breaks the
+// dependence of y and y^2 / 2 (see degenerate_neighbourhoods_fall_back), so the order-2 matrix
+// passes the condition test ever more narrowly as vf shrinks, while its gradient weights grow
+// against order 1's (about as 1 / vf). At vf = 0.01 the order-2 system has rcond about 3e-5
+// (above 1e-5) and exact weights tens of times order 1's: the condition test lets it through,
+// the strength test refuses it and hands back order 1's operator and gradient. (vf = 1 is
+// printed for comparison: exact ratio 3.1, strength ratio 26; the strength overestimates.)
+BOOST_AUTO_TEST_CASE(strength_test_refuses_a_weak_third_row) {
+  using S = mk::CubicSpline;
+  using Sys = TaylorSystem<S, 2, 2, 1>;
+  const double dx = 1e-3;
+  for (const double vf : {1.0, 0.01}) {
+    Particles<2> p;
+    for (int k = -4; k <= 4; ++k)
+      for (int r = 0; r < 2; ++r) p.add(Vec<2>(k * dx, r * dx), dx * dx, 1.3 * dx);
+    p.add(Vec<2>(0.3 * dx, 1.5 * dx), vf * dx * dx, 1.3 * dx);
+    const NeighbourList nl = neighbours(p, S::support, Domain<2>{});
+    const std::size_t i = 8;  // (0, 0)
+    const Vec<2> g(2.0e3, 5.0e2);
+    auto fn = [&](std::size_t j) { return Sys::Fields(g.dot(p.x[j] - p.x[i])); };
+    Sys sys;
+    assemble(sys, p, nl, Domain<2>{}, i, fn);
+    Sys::GradientOperator G2, G1;
+    Sys::Result D2, D1;
+    BOOST_TEST(sys.solve_at(CorrectionLevel::order2, fn(i), D2, msph::default_rcond_min, &G2));
+    BOOST_TEST(sys.solve_at(CorrectionLevel::order1, fn(i), D1, msph::default_rcond_min, &G1));
+    const double exact = weight_sums(sys, G2, p, nl, i).sum() / weight_sums(sys, G1, p, nl, i).sum();
+    std::printf("third-row volume %g: order-2 rcond %.2e, exact weight ratio %.2f, strength ratio %.2f\n", vf,
+                sys.rcond(CorrectionLevel::order2), exact, sys.strength(G2) / sys.strength(G1));
+    Sys::GradientOperator G = G2;
+    Sys::Result D = D2;
+    const bool refused = sys.order2_too_strong(2.0, G, D);
+    if (vf < 0.1) {
+      BOOST_TEST(sys.rcond(CorrectionLevel::order2) >= msph::default_rcond_min);
+      BOOST_TEST(exact > 10.0);
+      BOOST_TEST(refused);
+      BOOST_TEST((G - G1).norm() == 0.0);
+      BOOST_TEST((D - D1).norm() == 0.0);
+      BOOST_TEST((Sys::gradient(D, 0) - g).norm() <= 1e-10 * g.norm());  // order 1 is exact for linear fields
+    }
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 // ---------------------------------------------------------------------------------------------

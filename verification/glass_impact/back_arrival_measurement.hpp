@@ -4,8 +4,9 @@
 // Two Lagrangian probes on the axis, one at the impact point (top surface) and one a few
 // smoothing lengths inside the back surface (at the free surface itself the pressure stays
 // near zero: the reflected tension cancels it). The first pressure pulse at each probe is the
-// samples up to where the pressure falls back below half of its running maximum; its peak time
-// (a parabola through the largest sample and its two neighbours) times the wave:
+// samples up to where the pressure first falls a quarter below its running maximum
+// (first_pulse_drop); its peak time (a parabola through the largest sample and its two
+// neighbours) times the wave:
 //   back_arrival_wave_speed_m_s   c = (z_top - z_probe) / (t_peak,probe - t_peak,top),
 //   back_arrival_time_us     (z_top - z_back_surface) / c, the time from the impact to the
 //                            back surface at the measured speed,
@@ -16,6 +17,13 @@
 // impact point) and spread by the SPH dispersion over ~0.1 us at 40 um spacing, far more than the
 // sharp pulse at the impact point; timing by its half-peak rise then runs up to 16 % early,
 // while peak-to-peak timing of a pulse that keeps its shape gives the propagation time.
+// Why a quarter (session 12; it was a half before): at the back probe the first pulse (the
+// longitudinal wave, about 0.1 GPa) is followed by a second rise before the large later pulse,
+// and in three of the runs the dip between them stayed above half the first peak, so the half
+// rule took the second hump (0.39-0.40 us) for the first and gave 4.7-4.8 km/s. The dips measured
+// 35-38 % below the first peak (distribution 1 with MSPH-1 and MSPH-2, the graded run); a drop of
+// 20-30 % picks the first hump in all of them and in the classic runs (where it picks what the
+// half rule picked).
 // The history is kept (one pair of doubles per step), evaluated in report() and written to
 // back_arrival.csv (t, pressure at the two probes).
 #include <algorithm>
@@ -87,7 +95,7 @@ class BackArrivalMeasurement final : public Measurement<Dim> {
       if (p[k] > out.peak) {
         out.peak = p[k];
         kmax = k;
-      } else if (out.peak > 0.0 && p[k] < 0.5 * out.peak) {
+      } else if (out.peak > 0.0 && p[k] < (1.0 - first_pulse_drop) * out.peak) {
         break;
       }
     }
@@ -110,6 +118,7 @@ class BackArrivalMeasurement final : public Measurement<Dim> {
     return out;
   }
 
+  static constexpr double first_pulse_drop = 0.25;  // see the header
   ProbeAverage<Dim> top_, back_;
   double back_surface_, theory_;
   std::vector<double> t_, p_top_, p_back_;

@@ -52,6 +52,11 @@ add_test(NAME results_reader
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/results_reader.sh $<TARGET_FILE:msph> ${PROJECT_SOURCE_DIR})
 set_tests_properties(results_reader PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
+# verification/glass_impact/dt_table.py --front-speed: the least-squares front speed on constructed
+# snapshot measures (a radius growing at exactly 2 km/s).
+add_test(NAME dt_table_front_speed COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_dt_table.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(dt_table_front_speed PROPERTIES TIMEOUT 60)
+
 # verification/common/render_damage.py renders a run's damage to PNG through pvbatch (registered
 # where pvbatch is; skipped, exit 77, with neither $DISPLAY nor xvfb-run).
 if(MSPH_PVBATCH)

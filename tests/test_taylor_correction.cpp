@@ -678,7 +678,8 @@ Vec<2> weight_sums(const Sys& sys, const typename Sys::GradientOperator& G, cons
 // and even moments of K decouple and the gradient rows of the order-2 and order-1 inverses are
 // the same: equal strengths, and order 2 is kept. On jittered blocks (30 %, boundaries
 // included) the strength bounds the exact weights: l sum_j |w_ij,a| <= sum_m |G~_am| c_m <=
-// strength(G) max_m c_m (the triangle inequality), at both levels.
+// strength(G) max_m c_m (the triangle inequality), at both levels; and order 1's strength is at
+// least 1 / max_m |K~_m,1+a| (from the inverse's identity; order2_too_strong's shortcut).
 BOOST_AUTO_TEST_CASE(operator_strength_bounds_the_weights) {
   using S = mk::CubicSpline;
   using Sys = TaylorSystem<S, 2, 2, 1>;
@@ -712,6 +713,14 @@ BOOST_AUTO_TEST_CASE(operator_strength_bounds_the_weights) {
       Sys::Basis::Vector c;
       const Vec<2> w = weight_sums(sys, G, p, nl, i, &c) * sys.length_scale();
       BOOST_TEST(w.maxCoeff() <= sys.strength(G) * c.maxCoeff() * (1.0 + 1e-12));
+      if (level == CorrectionLevel::order1) {  // the lower bound order2_too_strong uses
+        const auto& Km = sys.scaled_matrix();
+        for (int a = 0; a < 2; ++a) {
+          double kmax = 0.0;
+          for (int m = 0; m < Sys::N1; ++m) kmax = std::max(kmax, std::abs(Km(m, 1 + a)));
+          BOOST_TEST(sys.strength(G) >= (1.0 / kmax) * (1.0 - 1e-12));
+        }
+      }
       ++checked;
     }
   }

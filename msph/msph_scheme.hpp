@@ -326,9 +326,10 @@ class MsphScheme final : public Package<Dim> {
   // The order-2 strength test (stability of the explicit time step). An order-2 system can pass
   // the condition test (rcond >= 1e-5) with a gradient operator whose weights are tens of times
   // those of order 1: measured at distribution 1 of the glass impact (MSPH-2, conservative form),
-  // steel particles at the penetrating tip, next to the axis, reached h sum_j |w_ij| = 139 against
-  // 1.5-3.2 for every order-1 operator of the run, at rcond 3e-5. Such weights stiffen the
-  // discrete momentum equation far beyond what the Courant step h / c allows (its natural
+  // steel particles at the penetrating tip, next to the axis, reached h sum_j |w_ij| = 139 at
+  // rcond 3e-5, where no order-1 operator exceeded 3.2 over 0.50-0.57 us (a regular lattice:
+  // 2.0 at both orders, h = 1.3 dx, cubic spline). Such weights stiffen the discrete momentum
+  // equation far beyond what the Courant step h / c allows (its natural
   // frequencies scale with c sum_j |w_ij|), and that run went non-finite within three steps at
   // 0.569 us (verification/glass_impact/README.md, "MSPH at distribution 1"). So order 2 is
   // refused, and order 1 used, where its operator is more than order2_strength_ratio_max times as

@@ -242,7 +242,7 @@ class MsphScheme final : public Package<Dim> {
           }
         } else {
           CorrectionLevel got = sys.solve(PackedFields::Zero(), D, default_rcond_min, Gi);
-          if (got == CorrectionLevel::order2 && sys.order2_too_strong(order2_strength_ratio_max, *Gi, D)) {
+          if (got == CorrectionLevel::order2 && sys.order2_too_strong(order2_strength_ratio_max, *Gi, D, default_rcond_min)) {
             got = CorrectionLevel::order1;
             ++local_strong;
           }

@@ -230,12 +230,13 @@ class TaylorSystem {
   }
 
   // With G and D the order-2 operator and solution (fields passed as f_j - f_i): true, and G and D
-  // replaced by order 1's, when order 1 passes its condition test and strength(G) exceeds
-  // ratio_max times order 1's strength; false (G, D untouched) otherwise.
+  // replaced by order 1's, when order 1 passes its condition test (rcond_min, as for solve) and
+  // strength(G) exceeds ratio_max times order 1's strength; false (G, D untouched) otherwise.
   // Most particles are decided without the order-1 solve: the gradient rows G~1_a of the order-1
   // inverse satisfy sum_m G~1_am K~_m,1+a = 1, so strength(G1) >= 1 / max_m |K~_m,1+a| for each a
   // (m < N1), and an order-2 strength within ratio_max times that lower bound cannot be refused.
-  bool order2_too_strong(double ratio_max, GradientOperator& G, Result& D) const {
+  bool order2_too_strong(double ratio_max, GradientOperator& G, Result& D,
+                         double rcond_min = default_rcond_min) const {
     double lower = 0.0;  // lower bound of strength(G1)
     for (int a = 0; a < Dim; ++a) {
       double kmax = 0.0;
@@ -246,7 +247,7 @@ class TaylorSystem {
     if (s2 <= ratio_max * lower) return false;
     GradientOperator G1;
     Result D1;
-    if (!solve_at(Level::order1, Fields::Zero(), D1, default_rcond_min, &G1)) return false;
+    if (!solve_at(Level::order1, Fields::Zero(), D1, rcond_min, &G1)) return false;
     if (!(s2 > ratio_max * strength(G1))) return false;
     G = G1;
     D = D1;

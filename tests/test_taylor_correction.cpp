@@ -666,8 +666,7 @@ Vec<2> weight_sums(const Sys& sys, const typename Sys::GradientOperator& G, cons
     sum += Sys::weight(G, psi, p.V[j]).cwiseAbs();
     if (c) {  // c_m = sum_j V~_j |psi~_m(d_j)|, psi~_m = l^(Dim + |m|) psi_m, V~ = V / l^Dim
       for (int m = 0; m < Sys::N; ++m) {
-        const int order = m == 0 ? 0 : (m < Sys::N1 ? 1 : 2);
-        (*c)[m] += p.V[j] * std::abs(psi[m]) * std::pow(l, order);
+        (*c)[m] += p.V[j] * std::abs(psi[m]) * std::pow(l, Sys::Basis::derivative_order(m));
       }
     }
   }

@@ -2,6 +2,7 @@
 
 #include <csignal>
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -81,27 +82,39 @@ std::string read_text_file(const std::filesystem::path& p) {
   return ss.str();
 }
 
+// Keys that set when a run ends and how often it writes output, not what it computes: a restart
+// may change them, to run on past the old end time or to write snapshots, series rows or
+// checkpoints at another interval. The state, and so every step after the checkpoint, is the same
+// as without the change (tests/test_restart.cpp, extended_and_rescheduled_restart).
+constexpr std::array<const char*, 4> kScheduleKeys = {"simulation.end_time", "output.snapshot_interval",
+                                                      "output.series_interval", "output.checkpoint_interval"};
+
 // A restart continues the same run, so the checkpoint's resolved scene (stored in it; in a folder
 // whose checkpoint predates that, the scene.toml its run wrote) must be this one, value by value,
-// with one exception: keys that a later program version added. Those are absent from the
-// checkpoint's scene and filled in here by their defaults, and a new key's default keeps the
-// behaviour of the version without it (README, "Long runs"). Returns the accepted keys as
-// "key = value" (none when the hashes agree) and whether the scene was the folder's scene.toml;
-// any other difference refuses the checkpoint, naming up to three changed keys.
-struct LaterKeys {
-  std::vector<std::string> keys;
+// with two exceptions: keys that a later program version added, and the schedule keys above.
+// Added keys are absent from the checkpoint's scene and filled in here by their defaults, and a
+// new key's default keeps the behaviour of the version without it (README, "Long runs").
+// Returns the accepted keys as "key = value" and the changed schedule keys as "key: old -> new"
+// (none when the hashes agree) and whether the scene was the folder's scene.toml; any other
+// difference refuses the checkpoint, naming up to three changed keys.
+struct RestartChanges {
+  std::vector<std::string> keys;      // added since the checkpoint's version, at their defaults
+  std::vector<std::string> schedule;  // schedule keys changed
+  OutputReschedule reschedule;
   bool from_folder_scene = false;  // matched with scene.toml, which the restart will replace
 };
-LaterKeys later_keys_accepted(const Scene& scene, const CheckpointData& c, const std::string& path,
-                              const std::string& scene_hash) {
+RestartChanges restart_changes(const Scene& scene, const CheckpointData& c, const std::string& path,
+                               const std::string& scene_hash) {
   namespace fs = std::filesystem;
   const std::string hash = c.text("meta.scene_hash");
   if (hash == scene_hash) return {};
   auto refuse = [&](const std::string& what) {
     throw CheckpointError(fmt::format("checkpoint {} is from a different scene (resolved-scene hash {}, this scene's {}{}): "
-                                      "restart with the same scene file and --set options", path, hash, scene_hash, what));
+                                      "restart with the same scene file and --set options (only simulation.end_time and "
+                                      "the output intervals may change)",
+                                      path, hash, scene_hash, what));
   };
-  LaterKeys result;
+  RestartChanges result;
   std::string earlier;
   std::string earlier_name = path + ":meta.scene";
   if (c.has("meta.scene")) {
@@ -123,15 +136,21 @@ LaterKeys later_keys_accepted(const Scene& scene, const CheckpointData& c, const
     }
     if (earlier.empty()) refuse(fmt::format("; no scene file in {} hashes to it", dir.string()));
   }
-  std::vector<std::string>& accepted = result.keys;
   std::vector<std::string> other;
   for (const auto& k : scene.changes_since(earlier, earlier_name)) {
-    if (!k.earlier && k.defaulted_now)
-      accepted.push_back(k.key + " = " + *k.now);
-    else
+    const bool schedule = k.earlier && k.now && std::find(kScheduleKeys.begin(), kScheduleKeys.end(), k.key) != kScheduleKeys.end();
+    if (schedule) {
+      result.schedule.push_back(fmt::format("{}: {} -> {}", k.key, *k.earlier, *k.now));
+      result.reschedule.snapshot |= k.key == "output.snapshot_interval";
+      result.reschedule.series |= k.key == "output.series_interval";
+      result.reschedule.checkpoint |= k.key == "output.checkpoint_interval";
+    } else if (!k.earlier && k.defaulted_now) {
+      result.keys.push_back(k.key + " = " + *k.now);
+    } else {
       other.push_back(fmt::format("{}: {} there, {} here", k.key, k.earlier.value_or("absent"), k.now.value_or("absent")));
+    }
   }
-  if (other.empty() && accepted.empty()) other.push_back("no value differs, yet the hashes do");
+  if (other.empty() && result.keys.empty() && result.schedule.empty()) other.push_back("no value differs, yet the hashes do");
   if (!other.empty()) {
     std::string list;
     for (std::size_t i = 0; i < std::min<std::size_t>(3, other.size()); ++i) list += (i ? "; " : "") + other[i];
@@ -139,6 +158,12 @@ LaterKeys later_keys_accepted(const Scene& scene, const CheckpointData& c, const
     refuse("; " + list);
   }
   return result;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string list;
+  for (const auto& k : items) list += (list.empty() ? "" : ", ") + k;
+  return list;
 }
 
 template <class F>
@@ -199,17 +224,27 @@ int run_command(const std::string& file, const RunOptions& opt) {
       const std::string out = restart ? opt.restart_dir
                               : opt.out_dir.empty() ? (fs::path("out") / fs::path(file).stem()).string() : opt.out_dir;
       CheckpointData checkpoint;
+      OutputReschedule reschedule;
       if (restart) {  // refused (exit 2) before anything in the folder changes
         const std::string path = (fs::path(out) / "checkpoint.h5").string();
         checkpoint = CheckpointData::read(path);
         run->sim.check_checkpoint(checkpoint, path);
-        const LaterKeys later = later_keys_accepted(scene, checkpoint, path, run->sim.scene_hash);
+        const RestartChanges later = restart_changes(scene, checkpoint, path, run->sim.scene_hash);
+        const double t_checkpoint = checkpoint.number("run.t");
+        if (!(run->sim.control.end_time > t_checkpoint))
+          throw CheckpointError(fmt::format("checkpoint {} is at t = {:.6e} s; simulation.end_time = {:.6e} s is not after it",
+                                            path, t_checkpoint, run->sim.control.end_time));
         if (!later.keys.empty()) {
-          std::string list;
-          for (const auto& k : later.keys) list += (list.empty() ? "" : ", ") + k;
+          const std::string list = joined(later.keys);
           std::cerr << "msph: restart: the checkpoint's scene lacks keys added since, taken at their defaults: " << list << "\n";
           run->sim.metadata.set("restart_keys_added", list);
         }
+        if (!later.schedule.empty()) {
+          const std::string list = joined(later.schedule);
+          std::cerr << "msph: restart: schedule changed: " << list << "\n";
+          run->sim.metadata.set("restart_schedule_changed", list);
+        }
+        reschedule = later.reschedule;
         if (later.from_folder_scene) {  // keep the scene the old-format checkpoint hashes to
           std::error_code ec;
           fs::copy_file(fs::path(out) / "scene.toml", fs::path(out) / kCheckpointSceneFile,
@@ -227,7 +262,7 @@ int run_command(const std::string& file, const RunOptions& opt) {
       // run is bit-identical to an uninterrupted one either way.
       install_stop_handlers();
       try {
-        sim.run(out, restart ? &checkpoint : nullptr);
+        sim.run(out, restart ? &checkpoint : nullptr, reschedule);
       } catch (const OutputError& e) {  // e.g. the disk filled during the run (no summary.json)
         throw OutputFolderError(fmt::format("--out '{}': {}; the run stopped", out, e.what()));
       }

@@ -87,6 +87,12 @@ struct RunControl {
   bool quiet = false;
 };
 
+// Which output intervals a restart changed (apps/commands.cpp, restart_changes): the next output
+// of each is then taken from the new interval, not from the checkpoint's schedule.
+struct OutputReschedule {
+  bool snapshot = false, series = false, checkpoint = false;
+};
+
 template <int Dim>
 struct Simulation {
   ParticleState<Dim> state;
@@ -179,8 +185,9 @@ struct Simulation {
   std::string scene_text;  // Scene::resolved_text of it (kept in checkpoints, for restarts by a later version)
 
   // Runs to the end time (or max_steps) writing into out_dir, from t = 0 or, with `restart`, from
-  // a checkpoint that check_checkpoint() accepted.
-  void run(const std::string& out_dir, const CheckpointData* restart = nullptr) {
+  // a checkpoint that check_checkpoint() accepted; `reschedule` names the output intervals that
+  // differ from the checkpoint's run.
+  void run(const std::string& out_dir, const CheckpointData* restart = nullptr, OutputReschedule reschedule = {}) {
     namespace fs = std::filesystem;
     fs::create_directories(out_dir);
     out_dir_ = out_dir;
@@ -235,6 +242,7 @@ struct Simulation {
         next_checkpoint_ = control.checkpoint_interval > 0 ? control.checkpoint_interval : 1e300;
       } else {
         restore(*restart, snapshots);
+        apply_reschedule(reschedule);
         // series.csv: the rows up to the checkpoint are kept, later rows of the stopped run dropped
         const auto bytes = static_cast<std::uintmax_t>(restart->integer("run.series_bytes"));
         if (!fs::exists(series_tmp) && fs::exists(series_path)) fs::rename(series_path, series_tmp);  // a completed run
@@ -454,6 +462,18 @@ struct Simulation {
   double wall_before_ = 0.0;  // wall time of the runs before a restart
   bool restarted_ = false;
   long restarted_from_step_ = 0;
+
+  // A changed interval restarts its schedule at the first multiple of the new interval after t
+  // (the series: one interval after t), as an uninterrupted run with that interval would have it.
+  void apply_reschedule(const OutputReschedule& r) {
+    auto next_multiple = [&](double interval) {
+      if (!(interval > 0.0)) return 1e300;
+      return (std::floor(t / interval * (1.0 + 1e-9)) + 1.0) * interval;  // t on a multiple: the next one
+    };
+    if (r.snapshot) next_snapshot_ = next_multiple(control.snapshot_interval);
+    if (r.checkpoint) next_checkpoint_ = next_multiple(control.checkpoint_interval);
+    if (r.series) next_series_ = t + control.series_interval;
+  }
 
   template <class T>
   static const double* doubles_of(const std::vector<T>& v) {

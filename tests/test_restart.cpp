@@ -3,8 +3,10 @@
 // `msph run SCENE --restart DIR`, ends with the same bits as the uninterrupted run: series.csv,
 // the snapshot index, every dataset of every snapshot, the measured values of summary.json and
 // profile.csv (classic SPH killed by SIGKILL; MSPH order 2 stopped by SIGTERM, which writes a
-// checkpoint at the step it arrives). Unusable checkpoints are refused with exit status 2 and
-// one line: another scene, a truncated file, a file with flipped bytes in a dataset.
+// checkpoint at the step it arrives). A restart may change the end time and the output intervals
+// (extended_and_rescheduled_restart). Unusable checkpoints are refused with exit status 2 and
+// one line: another scene, an end time not after the checkpoint, a truncated file, a file with
+// flipped bytes in a dataset.
 #define BOOST_TEST_MODULE restart
 #include <boost/test/unit_test.hpp>
 
@@ -236,6 +238,67 @@ BOOST_AUTO_TEST_CASE(msph_same_bits_with_a_neighbour_skin) {
                                 "--set simulation.end_time=2e-5 --set output.snapshot_interval=4e-6");
 }
 
+namespace {
+
+// (time, snapshot file) of each entry of a run's snapshots.xdmf, in order.
+std::vector<std::pair<std::string, std::string>> snapshot_index(const fs::path& dir) {
+  const std::string x = test::read_text(dir / "snapshots.xdmf");
+  std::vector<std::pair<std::string, std::string>> out;
+  for (std::size_t at = x.find("<Time Value=\""); at != std::string::npos; at = x.find("<Time Value=\"", at + 1)) {
+    const std::size_t v = at + 13, f = x.find("snapshots/", v);
+    BOOST_REQUIRE(f != std::string::npos);
+    out.emplace_back(x.substr(v, x.find('"', v) - v), x.substr(f, x.find(':', f) - f));
+  }
+  return out;
+}
+
+}  // namespace
+
+// A completed run continued past its end time with another snapshot interval: the schedule keys
+// (simulation.end_time and the output intervals) may change at a restart, and the continued run
+// computes the same bits as one run to the later end time from the start. The first run ends at
+// 4 us with snapshots every 1 us and its last checkpoint at 3 us; continued to 8 us with
+// snapshots every 2.5 us, its series is byte for byte that of an uninterrupted 8 us run
+// (snapshots every 0.5 us), its snapshots after the restart fall on the multiples of the new
+// interval (5 and 7.5 us, then the end; the checkpoint's old schedule would give 4 and 6.5), and
+// each is bit-identical to the uninterrupted run's snapshot at the same time.
+BOOST_AUTO_TEST_CASE(extended_and_rescheduled_restart) {
+  const fs::path dir = test::temp_dir("restart_extended"), ref = dir / "ref", cut = dir / "cut";
+  const std::string base = "run " + kScene + " --set bodies.0.spacing=7.62e-4 --set output.series_interval=1e-8 "
+                           "--set output.checkpoint_interval=1.5e-6 --threads 1 --quiet";
+  const std::string longer = " --set simulation.end_time=8e-6";
+  std::string err;
+  BOOST_REQUIRE_MESSAGE(test::run_msph(base + longer + " --set output.snapshot_interval=5e-7 --out " + ref.string(), &err) == 0, err);
+  BOOST_REQUIRE_MESSAGE(test::run_msph(base + " --set simulation.end_time=4e-6 --set output.snapshot_interval=1e-6 --out " +
+                                           cut.string(), &err) == 0, err);
+  BOOST_REQUIRE(fs::exists(cut / "checkpoint.h5"));
+  BOOST_REQUIRE_MESSAGE(test::run_msph(base + longer + " --set output.snapshot_interval=2.5e-6 --restart " + cut.string(), &err) == 0, err);
+  BOOST_TEST(err.rfind("msph: restart: schedule changed: ", 0) == 0u, err);
+  BOOST_TEST(err.find("simulation.end_time: 3.9999999999999998e-06 -> 7.9999999999999996e-06") !=
+                 std::string::npos, err);
+  BOOST_TEST(err.find("output.snapshot_interval: 9.9999999999999995e-07 -> 2.5000000000000002e-06") != std::string::npos, err);
+  const std::string summary = test::read_text(cut / "summary.json");
+  BOOST_TEST(summary.find("\"restart_schedule_changed\": \"") != std::string::npos);
+  BOOST_TEST(test::json_number(summary, "end_time_s") == test::json_number(test::read_text(ref / "summary.json"), "end_time_s"));
+  BOOST_TEST(test::read_text(cut / "series.csv") == test::read_text(ref / "series.csv"));
+  BOOST_TEST(measured(cut / "summary.json").find("\"snapshots\": 7") != std::string::npos);
+
+  const auto a = snapshot_index(ref), b = snapshot_index(cut);
+  BOOST_REQUIRE(a.size() == 17u);  // 0, 0.5, ..., 8 us
+  BOOST_REQUIRE(b.size() == 7u);   // 0, 1, 2, 3 us, then 5, 7.5 and 8 us after the restart at 3 us
+  const int ref_of[7] = {0, 2, 4, 6, 10, 15, 16};
+  for (int k = 0; k < 7; ++k) {
+    BOOST_TEST_INFO("cut snapshot " << k << " at t = " << b[k].first);
+    BOOST_TEST(b[k].first == a[ref_of[k]].first);
+    for (const char* d : {"/position", "/velocity", "/density", "/internal_energy", "/deviatoric_stress", "/plastic_strain"}) {
+      const auto va = test::read_dataset((ref / a[ref_of[k]].second).string(), d);
+      const auto vb = test::read_dataset((cut / b[k].second).string(), d);
+      BOOST_TEST(!va.empty());
+      BOOST_TEST((va.size() == vb.size() && std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)) == 0));
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(unusable_checkpoints_are_refused) {
   const fs::path dir = test::temp_dir("restart_refused"), good = dir / "good";
   const std::string sets = "--set bodies.0.spacing=7.62e-4 --set simulation.end_time=4e-6 "
@@ -316,6 +379,12 @@ BOOST_AUTO_TEST_CASE(unusable_checkpoints_are_refused) {
     }
     BOOST_TEST(test::read_text(d / "scene_of_checkpoint.toml") == text);
   }
+
+  // an end time not after the checkpoint's t (3 us): nothing to continue
+  refused(copy("ends_before"), "--set simulation.end_time=2.5e-6", "simulation.end_time = 2.500000e-06 s is not after it");
+  // a schedule key changed together with another key: refused, naming only the other
+  refused(copy("schedule_and_scene"), "--set simulation.end_time=6e-6 --set scheme.cfl=0.25",
+          "scheme.cfl: 0.29999999999999999 there, 0.25 here)");
 
   // truncated: the first half of the file
   const fs::path trunc = copy("truncated");

@@ -1,5 +1,5 @@
 # The front end: scene assembly and commands (library, shared with the tests) and the msph executable.
-add_library(msph_app STATIC scene_builder.cpp commands.cpp data_paths.cpp verification_case.cpp verify_command.cpp scene_reference.cpp child_runs.cpp sweep_command.cpp)
+add_library(msph_app STATIC scene_builder.cpp commands.cpp restart_rules.cpp data_paths.cpp verification_case.cpp verify_command.cpp scene_reference.cpp child_runs.cpp sweep_command.cpp)
 target_link_libraries(msph_app PUBLIC msph_verification CLI11::CLI11)
 target_compile_definitions(msph_app PRIVATE MSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 msph_project_options(msph_app)

@@ -18,8 +18,8 @@ namespace fs = std::filesystem;
 std::string self_executable() { return fs::read_symlink("/proc/self/exe").string(); }
 
 std::vector<std::string> arguments(const ChildRun& r) {
-  std::vector<std::string> a = {self_executable(), "run", r.scene, "--out", r.out_dir, "--quiet", "--threads",
-                                std::to_string(r.threads)};
+  std::vector<std::string> a = {self_executable(), "run", r.scene, r.restart ? "--restart" : "--out", r.out_dir, "--quiet",
+                                "--threads", std::to_string(r.threads)};
   for (const auto& o : r.overrides) {
     a.push_back("--set");
     a.push_back(o);
@@ -37,7 +37,8 @@ pid_t spawn(const ChildRun& r) {
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   const std::string log = r.out_dir + "/log.txt";
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  // a continued run appends to the log of the run it continues
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | (r.restart ? O_APPEND : O_TRUNC), 0644);
   posix_spawn_file_actions_adddup2(&fa, 1, 2);
   pid_t pid = -1;
   // /proc/self/exe is this very program even when its file has been replaced (rebuilt) since it

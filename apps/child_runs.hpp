@@ -13,6 +13,7 @@ struct ChildRun {
   std::string scene, out_dir;
   std::vector<std::string> overrides;  // key.path=value
   int threads = 1;
+  bool restart = false;  // continue the run in out_dir from its checkpoint (msph run --restart)
   // Results
   int status = -1;     // exit status; 128 + n when killed by signal n; 127 when it could not start
   double wall_s = 0.0;

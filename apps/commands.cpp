@@ -2,7 +2,6 @@
 
 #include <csignal>
 #include <algorithm>
-#include <array>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -12,6 +11,7 @@
 #include <omp.h>
 
 #include "apps/data_paths.hpp"
+#include "apps/restart_rules.hpp"
 #include "apps/scene_builder.hpp"
 #include "core/output/atomic_file.hpp"
 #include "core/output/snapshot_reader.hpp"
@@ -69,95 +69,6 @@ void prepare_output(const std::string& out, const std::string& resolved_scene, b
   } catch (const OutputError& e) {
     refuse(e.what());
   }
-}
-
-// A checkpoint written before checkpoints kept their scene (meta.scene) is matched with the
-// folder's scene.toml, which a restart then replaces: the old one is kept under this name first.
-constexpr const char* kCheckpointSceneFile = "scene_of_checkpoint.toml";
-
-std::string read_text_file(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// Keys that set when a run ends and how often it writes output, not what it computes: a restart
-// may change them, to run on past the old end time or to write snapshots, series rows or
-// checkpoints at another interval. The state, and so every step after the checkpoint, is the same
-// as without the change (tests/test_restart.cpp, extended_and_rescheduled_restart).
-constexpr std::array<const char*, 4> kScheduleKeys = {"simulation.end_time", "output.snapshot_interval",
-                                                      "output.series_interval", "output.checkpoint_interval"};
-
-// A restart continues the same run, so the checkpoint's resolved scene (stored in it; in a folder
-// whose checkpoint predates that, the scene.toml its run wrote) must be this one, value by value,
-// with two exceptions: keys that a later program version added, and the schedule keys above.
-// Added keys are absent from the checkpoint's scene and filled in here by their defaults, and a
-// new key's default keeps the behaviour of the version without it (README, "Long runs").
-// Returns the accepted keys as "key = value" and the changed schedule keys as "key: old -> new"
-// (none when the hashes agree) and whether the scene was the folder's scene.toml; any other
-// difference refuses the checkpoint, naming up to three changed keys.
-struct RestartChanges {
-  std::vector<std::string> keys;      // added since the checkpoint's version, at their defaults
-  std::vector<std::string> schedule;  // schedule keys changed
-  OutputReschedule reschedule;
-  bool from_folder_scene = false;  // matched with scene.toml, which the restart will replace
-};
-RestartChanges restart_changes(const Scene& scene, const CheckpointData& c, const std::string& path,
-                               const std::string& scene_hash) {
-  namespace fs = std::filesystem;
-  const std::string hash = c.text("meta.scene_hash");
-  if (hash == scene_hash) return {};
-  auto refuse = [&](const std::string& what) {
-    throw CheckpointError(fmt::format("checkpoint {} is from a different scene (resolved-scene hash {}, this scene's {}{}): "
-                                      "restart with the same scene file and --set options (only simulation.end_time and "
-                                      "the output intervals may change)",
-                                      path, hash, scene_hash, what));
-  };
-  RestartChanges result;
-  std::string earlier;
-  std::string earlier_name = path + ":meta.scene";
-  if (c.has("meta.scene")) {
-    earlier = c.text("meta.scene");
-    // the stored scene must be the one that wrote the checkpoint
-    if (Scene::resolved_hash_of(earlier, earlier_name) != hash)
-      refuse(fmt::format("; {} does not hash to the checkpoint's scene", earlier_name));
-  } else {  // a checkpoint from before meta.scene: the folder's scene file that hashes to it
-    const fs::path dir = fs::path(path).parent_path();
-    for (const fs::path& p : {dir / "scene.toml", dir / kCheckpointSceneFile}) {
-      std::error_code ec;
-      if (!fs::exists(p, ec)) continue;
-      const std::string text = read_text_file(p);
-      if (Scene::resolved_hash_of(text, p.string()) != hash) continue;
-      earlier = text;
-      earlier_name = p.string();
-      result.from_folder_scene = p.filename() == "scene.toml";
-      break;
-    }
-    if (earlier.empty()) refuse(fmt::format("; no scene file in {} hashes to it", dir.string()));
-  }
-  std::vector<std::string> other;
-  for (const auto& k : scene.changes_since(earlier, earlier_name)) {
-    const bool schedule = k.earlier && k.now && std::find(kScheduleKeys.begin(), kScheduleKeys.end(), k.key) != kScheduleKeys.end();
-    if (schedule) {
-      result.schedule.push_back(fmt::format("{}: {} -> {}", k.key, *k.earlier, *k.now));
-      result.reschedule.snapshot |= k.key == "output.snapshot_interval";
-      result.reschedule.series |= k.key == "output.series_interval";
-      result.reschedule.checkpoint |= k.key == "output.checkpoint_interval";
-    } else if (!k.earlier && k.defaulted_now) {
-      result.keys.push_back(k.key + " = " + *k.now);
-    } else {
-      other.push_back(fmt::format("{}: {} there, {} here", k.key, k.earlier.value_or("absent"), k.now.value_or("absent")));
-    }
-  }
-  if (other.empty() && result.keys.empty() && result.schedule.empty()) other.push_back("no value differs, yet the hashes do");
-  if (!other.empty()) {
-    std::string list;
-    for (std::size_t i = 0; i < std::min<std::size_t>(3, other.size()); ++i) list += (i ? "; " : "") + other[i];
-    if (other.size() > 3) list += fmt::format("; and {} more", other.size() - 3);
-    refuse("; " + list);
-  }
-  return result;
 }
 
 std::string joined(const std::vector<std::string>& items) {
@@ -229,11 +140,7 @@ int run_command(const std::string& file, const RunOptions& opt) {
         const std::string path = (fs::path(out) / "checkpoint.h5").string();
         checkpoint = CheckpointData::read(path);
         run->sim.check_checkpoint(checkpoint, path);
-        const RestartChanges later = restart_changes(scene, checkpoint, path, run->sim.scene_hash);
-        const double t_checkpoint = checkpoint.number("run.t");
-        if (!(run->sim.control.end_time > t_checkpoint))
-          throw CheckpointError(fmt::format("checkpoint {} is at t = {:.6e} s; simulation.end_time = {:.6e} s is not after it",
-                                            path, t_checkpoint, run->sim.control.end_time));
+        const RestartChanges later = restart_changes(scene, checkpoint, path, run->sim.scene_hash, run->sim.control.end_time);
         if (!later.keys.empty()) {
           const std::string list = joined(later.keys);
           std::cerr << "msph: restart: the checkpoint's scene lacks keys added since, taken at their defaults: " << list << "\n";

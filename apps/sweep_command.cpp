@@ -12,6 +12,7 @@
 
 #include "apps/child_runs.hpp"
 #include "apps/data_paths.hpp"
+#include "apps/restart_rules.hpp"
 #include "apps/scene_builder.hpp"
 #include "core/output/atomic_file.hpp"
 #include "core/output/json_reader.hpp"
@@ -96,11 +97,17 @@ bool completed(const Point& p) {
          read_text(dir / "overrides.txt") == join_lines(p.overrides);
 }
 
-void validate(const std::string& scene_file, const std::vector<std::string>& overrides) {
+// Validates a point's scene (every unfinished point, before anything runs) and says whether its
+// folder holds a checkpoint that `msph run --restart` would continue (apps/restart_rules.hpp): a
+// point of a stopped sweep, or of one run again with a later simulation.end_time or other output
+// intervals. Such a point continues from its checkpoint; any other runs from t = 0.
+bool validate_and_can_continue(const std::string& scene_file, const Point& p) {
   Scene scene = Scene::from_file(scene_file);
-  for (const auto& o : overrides) scene.set(o);
+  for (const auto& o : p.overrides) scene.set(o);
   scene.resolve_presets(data_path("materials/library"));
   validate_scene(scene);
+  const double end_time = scene.root().table("simulation").number("end_time", Range::positive());
+  return can_continue(scene, end_time, p.child.out_dir, nullptr);
 }
 
 std::string csv_cell(const std::string& s) {
@@ -228,8 +235,8 @@ int sweep_command(const SweepOptions& opt) {
       if (a == 0) break;
     }
     if (!opt.collect)
-      for (const auto& p : points)
-        if (!completed(p)) validate(opt.scene, p.overrides);  // every point's scene is valid before anything runs
+      for (auto& p : points)
+        if (!completed(p)) p.child.restart = validate_and_can_continue(opt.scene, p);
   } catch (const SceneError& e) {
     std::cerr << "msph: " << e.what() << "\n";
     return 2;
@@ -257,8 +264,10 @@ int sweep_command(const SweepOptions& opt) {
     return 0;
   }
   if (!opt.collect) {
-    std::cout << fmt::format("msph sweep: {} points, {} completed before, {} to run, {} at a time, into {}\n", points.size(),
-                             points.size() - todo.size(), todo.size(), opt.jobs, out);
+    const auto continued = std::count_if(todo.begin(), todo.end(), [&](std::size_t i) { return points[i].child.restart; });
+    std::cout << fmt::format("msph sweep: {} points, {} completed before, {} to run ({} continued from their checkpoints), "
+                             "{} at a time, into {}\n",
+                             points.size(), points.size() - todo.size(), todo.size(), continued, opt.jobs, out);
     std::vector<ChildRun> children;
     for (std::size_t i : todo) {
       fs::create_directories(points[i].child.out_dir);

@@ -2,7 +2,9 @@
 // `msph sweep SCENE --vary key=v1,v2 [--vary ...]`: the cross product of scene variations (an axis
 // may link keys that vary together: --vary k1:k2=a1:a2,b1:b2), each
 // point a child `msph run` into its own folder, `jobs` at a time; a point whose folder already
-// holds a completed run of the same overrides is not rerun (resumable). Writes sweep.csv (every
+// holds a completed run of the same overrides is not rerun (resumable), and an unfinished point
+// whose folder holds a checkpoint that a restart may continue (apps/restart_rules.hpp: a stopped
+// sweep, or a later simulation.end_time) continues from it. Writes sweep.csv (every
 // point's varied values, status, cost and numeric measurements) and sweep.md (a readable table).
 // For a batch system: --print-commands prints the `msph run` line of each unfinished point (one
 // per line, to hand to an array job); --collect builds the tables from what exists.

@@ -353,6 +353,9 @@ struct Simulation {
     }
     if (tty) std::fprintf(stderr, "\n");
     if (last_snapshot_t_ < t) snapshots.write(state, t, steps);
+    // With checkpoints on, the run's last state is one too, so that a restart with a later
+    // simulation.end_time continues from where this run ended (README, "Running on past the end time").
+    if (control.checkpoint_interval > 0 && last_checkpoint_t_ < t) write_checkpoint(series, series_tmp, snapshots, elapsed());
     wall_s = elapsed();
     series.close();
     commit_temporary(series_path);
@@ -459,6 +462,7 @@ struct Simulation {
   std::string out_dir_;
   double E0_ = 0.0, K0_ = 0.0, time_to_rest_ = -1.0;
   double next_snapshot_ = 1e300, next_series_ = 0.0, next_checkpoint_ = 1e300, last_snapshot_t_ = 0.0;
+  double last_checkpoint_t_ = -1.0;  // t of the last checkpoint written or restored (not stored)
   double wall_before_ = 0.0;  // wall time of the runs before a restart
   bool restarted_ = false;
   long restarted_from_step_ = 0;
@@ -560,6 +564,7 @@ struct Simulation {
       measurements[k]->save(c, prefix);
     }
     c.write((fs::path(out_dir_) / "checkpoint.h5").string());
+    last_checkpoint_t_ = t;
   }
 
   void restore(const CheckpointData& c, SnapshotWriter& snapshots) {
@@ -637,6 +642,7 @@ struct Simulation {
     snapshots.restore(c.text("run.snapshots"));
     restarted_ = true;
     restarted_from_step_ = steps;
+    last_checkpoint_t_ = t;
   }
 };
 

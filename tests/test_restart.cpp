@@ -4,9 +4,9 @@
 // the snapshot index, every dataset of every snapshot, the measured values of summary.json and
 // profile.csv (classic SPH killed by SIGKILL; MSPH order 2 stopped by SIGTERM, which writes a
 // checkpoint at the step it arrives). A restart may change the end time and the output intervals
-// (extended_and_rescheduled_restart). Unusable checkpoints are refused with exit status 2 and
-// one line: another scene, an end time not after the checkpoint, a truncated file, a file with
-// flipped bytes in a dataset.
+// (extended_and_rescheduled_restart); a run's last state is a checkpoint too. Unusable
+// checkpoints are refused with exit status 2 and one line: another scene, an end time before the
+// checkpoint, a truncated file, a file with flipped bytes in a dataset.
 #define BOOST_TEST_MODULE restart
 #include <boost/test/unit_test.hpp>
 
@@ -240,28 +240,44 @@ BOOST_AUTO_TEST_CASE(msph_same_bits_with_a_neighbour_skin) {
 
 namespace {
 
-// (time, snapshot file) of each entry of a run's snapshots.xdmf, in order.
-std::vector<std::pair<std::string, std::string>> snapshot_index(const fs::path& dir) {
+struct SnapshotEntry {
+  std::string time, file;
+};
+
+// Time and file of each entry of a run's snapshots.xdmf, in order.
+std::vector<SnapshotEntry> snapshot_index(const fs::path& dir) {
   const std::string x = test::read_text(dir / "snapshots.xdmf");
-  std::vector<std::pair<std::string, std::string>> out;
-  for (std::size_t at = x.find("<Time Value=\""); at != std::string::npos; at = x.find("<Time Value=\"", at + 1)) {
-    const std::size_t v = at + 13, f = x.find("snapshots/", v);
+  std::vector<SnapshotEntry> out;
+  const std::string time = "<Time Value=\"";
+  for (std::size_t at = x.find(time); at != std::string::npos; at = x.find(time, at + 1)) {
+    const std::size_t v = at + time.size(), f = x.find("snapshots/", v);
     BOOST_REQUIRE(f != std::string::npos);
-    out.emplace_back(x.substr(v, x.find('"', v) - v), x.substr(f, x.find(':', f) - f));
+    out.push_back({x.substr(v, x.find('"', v) - v), x.substr(f, x.find(':', f) - f)});
   }
   return out;
 }
 
+// The t column of series.csv (the rows after the header).
+std::vector<double> series_times(const fs::path& dir) {
+  std::istringstream in(test::read_text(dir / "series.csv"));
+  std::vector<double> t;
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) t.push_back(std::stod(line));
+  return t;
+}
+
 }  // namespace
 
-// A completed run continued past its end time with another snapshot interval: the schedule keys
+// A run continued past its end time with another snapshot interval: the schedule keys
 // (simulation.end_time and the output intervals) may change at a restart, and the continued run
-// computes the same bits as one run to the later end time from the start. The first run ends at
-// 4 us with snapshots every 1 us and its last checkpoint at 3 us; continued to 8 us with
-// snapshots every 2.5 us, its series is byte for byte that of an uninterrupted 8 us run
-// (snapshots every 0.5 us), its snapshots after the restart fall on the multiples of the new
-// interval (5 and 7.5 us, then the end; the checkpoint's old schedule would give 4 and 6.5), and
-// each is bit-identical to the uninterrupted run's snapshot at the same time.
+// computes the same bits as one run to the later end time from the start. The reference runs to
+// 8 us with a snapshot every 0.5 us. The first run, to end at 4 us with a snapshot every 1 us, is
+// stopped by --max-steps between the reference's steps at 2 and 2.5 us, and writes its last state
+// as a checkpoint. Continued to 8 us with a snapshot every 2.5 us, its series is byte for byte the
+// reference's, its snapshots after the restart fall on the multiples of the new interval (2.5, 5
+// and 7.5 us, then the end; the checkpoint's old schedule would give 3 and 5.5 us), and each is
+// bit-identical to the reference's snapshot at the same time.
 BOOST_AUTO_TEST_CASE(extended_and_rescheduled_restart) {
   const fs::path dir = test::temp_dir("restart_extended"), ref = dir / "ref", cut = dir / "cut";
   const std::string base = "run " + kScene + " --set bodies.0.spacing=7.62e-4 --set output.series_interval=1e-8 "
@@ -269,30 +285,40 @@ BOOST_AUTO_TEST_CASE(extended_and_rescheduled_restart) {
   const std::string longer = " --set simulation.end_time=8e-6";
   std::string err;
   BOOST_REQUIRE_MESSAGE(test::run_msph(base + longer + " --set output.snapshot_interval=5e-7 --out " + ref.string(), &err) == 0, err);
-  BOOST_REQUIRE_MESSAGE(test::run_msph(base + " --set simulation.end_time=4e-6 --set output.snapshot_interval=1e-6 --out " +
-                                           cut.string(), &err) == 0, err);
-  BOOST_REQUIRE(fs::exists(cut / "checkpoint.h5"));
+  const auto a = snapshot_index(ref);
+  BOOST_REQUIRE(a.size() == 17u);  // 0, 0.5, ..., 8 us
+  // the series interval is below every step but the last (shortened to end at 8 us), so series
+  // row k is step k; the stop: the first step after 2.25 us, between the reference's snapshots at
+  // 2 and 2.5 us
+  const std::vector<double> t = series_times(ref);
+  BOOST_REQUIRE(double(t.size()) >= test::json_number(test::read_text(ref / "summary.json"), "steps"));
+  long stop = 0;
+  while (t[stop] < 2.25e-6) ++stop;
+  BOOST_REQUIRE(t[stop] > std::stod(a[4].time));
+  BOOST_REQUIRE(t[stop] < std::stod(a[5].time));
+  BOOST_REQUIRE_MESSAGE(test::run_msph(base + " --set simulation.end_time=4e-6 --set output.snapshot_interval=1e-6 --max-steps " +
+                                           std::to_string(stop) + " --out " + cut.string(), &err) == 0, err);
+  BOOST_REQUIRE(CheckpointData::read((cut / "checkpoint.h5").string()).integer("run.steps") == stop);  // the last state
   BOOST_REQUIRE_MESSAGE(test::run_msph(base + longer + " --set output.snapshot_interval=2.5e-6 --restart " + cut.string(), &err) == 0, err);
   BOOST_TEST(err.rfind("msph: restart: schedule changed: ", 0) == 0u, err);
-  BOOST_TEST(err.find("simulation.end_time: 3.9999999999999998e-06 -> 7.9999999999999996e-06") !=
-                 std::string::npos, err);
+  BOOST_TEST(err.find("simulation.end_time: 3.9999999999999998e-06 -> 7.9999999999999996e-06") != std::string::npos, err);
   BOOST_TEST(err.find("output.snapshot_interval: 9.9999999999999995e-07 -> 2.5000000000000002e-06") != std::string::npos, err);
   const std::string summary = test::read_text(cut / "summary.json");
   BOOST_TEST(summary.find("\"restart_schedule_changed\": \"") != std::string::npos);
   BOOST_TEST(test::json_number(summary, "end_time_s") == test::json_number(test::read_text(ref / "summary.json"), "end_time_s"));
   BOOST_TEST(test::read_text(cut / "series.csv") == test::read_text(ref / "series.csv"));
-  BOOST_TEST(measured(cut / "summary.json").find("\"snapshots\": 7") != std::string::npos);
 
-  const auto a = snapshot_index(ref), b = snapshot_index(cut);
-  BOOST_REQUIRE(a.size() == 17u);  // 0, 0.5, ..., 8 us
-  BOOST_REQUIRE(b.size() == 7u);   // 0, 1, 2, 3 us, then 5, 7.5 and 8 us after the restart at 3 us
-  const int ref_of[7] = {0, 2, 4, 6, 10, 15, 16};
-  for (int k = 0; k < 7; ++k) {
-    BOOST_TEST_INFO("cut snapshot " << k << " at t = " << b[k].first);
-    BOOST_TEST(b[k].first == a[ref_of[k]].first);
+  const auto b = snapshot_index(cut);
+  BOOST_REQUIRE(b.size() == 8u);  // 0, 1, 2 us, the stop, then 2.5, 5, 7.5 and 8 us
+  BOOST_TEST(std::abs(std::stod(b[3].time) / t[stop] - 1) < 1e-9);  // series.csv prints t to 10 digits
+  const int ref_of[8] = {0, 2, 4, -1, 5, 10, 15, 16};
+  for (int k = 0; k < 8; ++k) {
+    if (ref_of[k] < 0) continue;
+    const SnapshotEntry& r = a[ref_of[k]];
+    BOOST_TEST_INFO("cut snapshot " << k << " at t = " << b[k].time);
+    BOOST_TEST(b[k].time == r.time);
     for (const char* d : {"/position", "/velocity", "/density", "/internal_energy", "/deviatoric_stress", "/plastic_strain"}) {
-      const auto va = test::read_dataset((ref / a[ref_of[k]].second).string(), d);
-      const auto vb = test::read_dataset((cut / b[k].second).string(), d);
+      const auto va = test::read_dataset((ref / r.file).string(), d), vb = test::read_dataset((cut / b[k].file).string(), d);
       BOOST_TEST(!va.empty());
       BOOST_TEST((va.size() == vb.size() && std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)) == 0));
     }
@@ -300,13 +326,20 @@ BOOST_AUTO_TEST_CASE(extended_and_rescheduled_restart) {
 }
 
 BOOST_AUTO_TEST_CASE(unusable_checkpoints_are_refused) {
-  const fs::path dir = test::temp_dir("restart_refused"), good = dir / "good";
+  const fs::path dir = test::temp_dir("restart_refused"), good = dir / "good", full = dir / "full";
   const std::string sets = "--set bodies.0.spacing=7.62e-4 --set simulation.end_time=4e-6 "
-                           "--set output.checkpoint_interval=1.5e-6 --threads 1 --quiet";  // last checkpoint at 3 us, before the end
+                           "--set output.checkpoint_interval=1.5e-6 --threads 1 --quiet";
   const std::string run = "run " + kScene + " " + sets;
   std::string err;
-  BOOST_REQUIRE_MESSAGE(test::run_msph(run + " --out " + good.string(), &err) == 0, err);
-  BOOST_REQUIRE(fs::exists(good / "checkpoint.h5"));
+  // full: the run to 4 us, whose last state is a checkpoint too; good: the same run stopped by
+  // --max-steps at three quarters of its steps (about 3 us), with its checkpoint there
+  BOOST_REQUIRE_MESSAGE(test::run_msph(run + " --out " + full.string(), &err) == 0, err);
+  const std::string full_summary = test::read_text(full / "summary.json");
+  BOOST_TEST(CheckpointData::read((full / "checkpoint.h5").string()).number("run.t") == test::json_number(full_summary, "end_time_s"));
+  const long stop = 3 * static_cast<long>(test::json_number(full_summary, "steps")) / 4;
+  BOOST_REQUIRE_MESSAGE(test::run_msph(run + " --max-steps " + std::to_string(stop) + " --out " + good.string(), &err) == 0, err);
+  BOOST_REQUIRE(CheckpointData::read((good / "checkpoint.h5").string()).integer("run.steps") == stop);
+  const std::string full_series = test::read_text(full / "series.csv");
   // a copy of the run's folder per case, each refused with exit status 2 and one line
   auto copy = [&](const std::string& name) {
     const fs::path d = dir / name;
@@ -354,11 +387,12 @@ BOOST_AUTO_TEST_CASE(unusable_checkpoints_are_refused) {
   BOOST_TEST(err.find("taken at their defaults: scheme.artificial_stress = false") != std::string::npos, err);
   const std::string resumed = test::read_text(later / "summary.json");
   BOOST_TEST(resumed.find("\"restart_keys_added\": \"scheme.artificial_stress = false\"") != std::string::npos);
-  BOOST_TEST(test::read_text(later / "series.csv") == test::read_text(good / "series.csv"));  // the same run, continued
+  BOOST_TEST(test::read_text(later / "series.csv") == full_series);  // the same run, continued to 4 us
 
   // A checkpoint from before checkpoints kept their scene: matched with the folder's scene.toml
   // (here without the defaulted key), which the accepted restart replaces after keeping it as
-  // scene_of_checkpoint.toml, so that a second restart from the same checkpoint is accepted too.
+  // scene_of_checkpoint.toml, so that a second restart from the same checkpoint (put back: the
+  // first restart's run wrote its own at its end) is accepted too.
   {
     const fs::path d = copy("old_format");
     const std::string f = (d / "checkpoint.h5").string();
@@ -372,16 +406,19 @@ BOOST_AUTO_TEST_CASE(unusable_checkpoints_are_refused) {
     c.erase("meta.scene");
     c.put_text("meta.scene_hash", Scene::resolved_hash_of(text, "edited"));
     c.write(f);
+    const fs::path kept = dir / "old_format_checkpoint.h5";
+    fs::copy_file(f, kept);
     for (int k = 0; k < 2; ++k) {
+      fs::copy_file(kept, f, fs::copy_options::overwrite_existing);
       BOOST_TEST(test::run_msph(run + " --restart " + d.string(), &err) == 0, err);
       BOOST_TEST(err.find("taken at their defaults: scheme.artificial_stress = false") != std::string::npos, err);
-      BOOST_TEST(test::read_text(d / "series.csv") == test::read_text(good / "series.csv"));
+      BOOST_TEST(test::read_text(d / "series.csv") == full_series);
     }
     BOOST_TEST(test::read_text(d / "scene_of_checkpoint.toml") == text);
   }
 
-  // an end time not after the checkpoint's t (3 us): nothing to continue
-  refused(copy("ends_before"), "--set simulation.end_time=2.5e-6", "simulation.end_time = 2.500000e-06 s is not after it");
+  // an end time before the checkpoint's t (about 3 us)
+  refused(copy("ends_before"), "--set simulation.end_time=1e-6", "simulation.end_time = 1.000000e-06 s is before it");
   // a schedule key changed together with another key: refused, naming only the other
   refused(copy("schedule_and_scene"), "--set simulation.end_time=6e-6 --set scheme.cfl=0.25",
           "scheme.cfl: 0.29999999999999999 there, 0.25 here)");
@@ -422,7 +459,8 @@ BOOST_AUTO_TEST_CASE(unusable_checkpoints_are_refused) {
   BOOST_TEST(test::run_msph(run + " --restart " + ns.string(), &err) == 2);
   BOOST_TEST(err.find("is missing or shorter than when checkpoint") != std::string::npos, err);
 
-  // the intact checkpoint of the same scene is taken up (the run completes again from t = 3 us)
+  // the intact checkpoint of the same scene is taken up (the run goes on from the stop to 4 us)
   BOOST_TEST(test::run_msph(run + " --restart " + good.string(), &err) == 0, err);
-  BOOST_TEST(test::json_number(test::read_text(good / "summary.json"), "restarted_from_step") > 0.0);
+  BOOST_TEST(test::json_number(test::read_text(good / "summary.json"), "restarted_from_step") == double(stop));
+  BOOST_TEST(test::read_text(good / "series.csv") == full_series);
 }

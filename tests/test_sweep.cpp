@@ -1,5 +1,6 @@
 // msph sweep: the cross product, resumability (a completed point is not rerun; a point whose
-// result is gone is), the table, and bad input. The runs are the 1D elastic wave, whose speed has a
+// result is gone is; a later end time continues each point from its checkpoint), the table, and
+// bad input. The runs are the 1D elastic wave, whose speed has a
 // closed form: at h/dx = 2 every kernel propagates it at c_l within 1 %.
 #define BOOST_TEST_MODULE sweep
 #include <boost/test/unit_test.hpp>
@@ -83,6 +84,36 @@ BOOST_AUTO_TEST_CASE(cross_product_resumes) {
                            dir.string();
   BOOST_REQUIRE(test::run_msph(more, &err, &out) == 0);
   BOOST_TEST(out.find("4 completed before, 2 to run") != std::string::npos);
+}
+
+// A sweep run again with a later end time continues each point from the checkpoint its run
+// wrote at its end (msph run --restart; apps/restart_rules.hpp) instead of running it from t = 0.
+// To 0.7 us the wave has not reached the far probe; continued to 1.4 us, each point's summary says
+// it went on from its first run's last step, and measures the wave speed within 1 % of c_l.
+BOOST_AUTO_TEST_CASE(later_end_time_continues_points) {
+  const auto dir = test::temp_dir("sweep_longer");
+  const std::string base = "sweep " + test::source_path("verification/elastic_wave/bar_1d.toml") +
+                           " --vary scheme.kernel=cubic_spline,wendland_c2 --set output.checkpoint_interval=1e-7 --jobs 2 --out " +
+                           dir.string();
+  std::string err, out;
+  BOOST_REQUIRE_MESSAGE(test::run_msph(base + " --set simulation.end_time=7e-7", &err, &out) == 0, err);
+  std::vector<double> first_steps;
+  for (const char* k : {"cubic_spline", "wendland_c2"})
+    first_steps.push_back(test::json_number(test::read_text(dir / (std::string("scheme.kernel=") + k) / "summary.json"), "steps"));
+  // the command a batch system would get: a restart
+  BOOST_REQUIRE(test::run_msph(base + " --set simulation.end_time=1.4e-6 --print-commands", &err, &out) == 0);
+  BOOST_TEST(out.find(" --restart ") != std::string::npos, out);
+  BOOST_TEST(out.find(" --out ") == std::string::npos, out);
+  BOOST_REQUIRE_MESSAGE(test::run_msph(base + " --set simulation.end_time=1.4e-6", &err, &out) == 0, err);
+  BOOST_TEST(out.find("2 to run (2 continued from their checkpoints)") != std::string::npos, out);
+  int k = 0;
+  for (const char* name : {"cubic_spline", "wendland_c2"}) {
+    const std::string s = test::read_text(dir / (std::string("scheme.kernel=") + name) / "summary.json");
+    BOOST_TEST_INFO(name);
+    BOOST_TEST(test::json_number(s, "restarted_from_step") == first_steps[k++]);
+    BOOST_TEST(std::abs(test::json_number(s, "end_time_s") / 1.4e-6 - 1.0) < 1e-12);
+    BOOST_TEST(std::abs(test::json_number(s, "wave_speed_m_s") / 6086.08 - 1.0) < 0.01);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(linked_keys_vary_together) {

@@ -17,6 +17,33 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 
+# HDF5 is linked statically where its static library is installed beside the shared one (Debian's
+# libhdf5-dev ships both). Debian's shared libhdf5 needs libcurl and libcrypto for its S3 driver,
+# which msph never uses; loading them and the 30 libraries they need costs 6.3 MiB of resident
+# memory in every run (bench/README.md, "The fixed part"). The static library brings only the
+# code msph calls. MSPH_STATIC_HDF5=OFF links the shared library.
+option(MSPH_STATIC_HDF5 "Link HDF5 statically when its static library is installed" ON)
+add_library(msph_hdf5 INTERFACE)
+set(MSPH_HDF5_LINK "shared")
+if(MSPH_STATIC_HDF5 AND HDF5_C_LIBRARY_hdf5 MATCHES "\\.so$")
+  string(REGEX REPLACE "\\.so$" ".a" msph_hdf5_static "${HDF5_C_LIBRARY_hdf5}")
+  if(EXISTS "${msph_hdf5_static}")
+    set(MSPH_HDF5_LINK "static")
+    target_include_directories(msph_hdf5 SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
+    # the compression filters the library was built with (szip, zlib), then libdl and libm
+    foreach(dep sz z)
+      if(HDF5_C_LIBRARY_${dep})
+        list(APPEND msph_hdf5_deps "${HDF5_C_LIBRARY_${dep}}")
+      endif()
+    endforeach()
+    target_link_libraries(msph_hdf5 INTERFACE "${msph_hdf5_static}" ${msph_hdf5_deps} ${CMAKE_DL_LIBS} m)
+  endif()
+endif()
+if(MSPH_HDF5_LINK STREQUAL "shared")
+  target_link_libraries(msph_hdf5 INTERFACE HDF5::HDF5)
+endif()
+message(STATUS "msph: HDF5 linked ${MSPH_HDF5_LINK}")
+
 # MSPH_FUZZ=ON (clang only): every target is instrumented for libFuzzer with AddressSanitizer and
 # UndefinedBehaviorSanitizer, and tests/fuzz adds the scene_fuzz target (scripts/fuzz runs it).
 option(MSPH_FUZZ "Build the libFuzzer scene target tests/fuzz/scene_fuzz (needs clang)" OFF)

@@ -87,7 +87,7 @@ struct RunControl {
   bool quiet = false;
 };
 
-// Which output intervals a restart changed (apps/commands.cpp, restart_changes): the next output
+// Which output intervals a restart changed (apps/restart_rules.hpp, restart_changes): the next output
 // of each is then taken from the new interval, not from the checkpoint's schedule.
 struct OutputReschedule {
   bool snapshot = false, series = false, checkpoint = false;

@@ -47,6 +47,16 @@ struct Kernel {
     const double ih = 1.0 / h;
     return sigma() * ipow<Dim + 2>(ih) * form::d2f(r * ih);
   }
+  // W, dW/dr and d2W/dr2 at one r (the MSPH test functions need all three): one 1/h and one
+  // chain of its powers for the three (so the last bits may differ from the separate functions).
+  static void radial(double r, double h, double& w, double& dw, double& d2w) {
+    const double ih = 1.0 / h;
+    const double q = r * ih;
+    const double s0 = sigma() * ipow<Dim>(ih), s1 = s0 * ih, s2 = s1 * ih;
+    w = s0 * form::f(q);
+    dw = s1 * form::df(q);
+    d2w = s2 * form::d2f(q);
+  }
   // Gradient with respect to x_i of W(|x_i - x_j|, h); dx = x_i - x_j, r = |dx|.
   static Vec<Dim> gradW(const Vec<Dim>& dx, double r, double h) {
     if (!(r > 0.0)) return Vec<Dim>::Zero();

@@ -5,6 +5,8 @@
 // known (TaylorSystem::GradientOperator, w_ij = G_i psi(x_j - x_i, h_ij) V_j), the second pass
 // over the pairs adds
 //   dv_i/dt += sigma_i (sum_j w_ij) / rho_i - sum_j (V_j / m_i) sigma_j w_ji
+// (the first term is added by the first pass, where the operator is solved: TaylorSystem::weight_sum;
+// here the second)
 // with V_j / m_i = V_j / mu_i in plane geometry and 2 pi |r_j| V_j / m_i (the ring volume of j
 // over the ring mass of i; V_j is its area) in the axisymmetric mode. For a ghost j of particle p
 // mirrored by the sign flips R (R = I, p = j for a real j), w_ji = R G_p psi(R (x_i - x_j)) V_i:
@@ -51,30 +53,44 @@ void add_conservative_stress_force(const NeighbourSearch<Dim>& nb, const Neighbo
     return sg;
   };
   const typename Basis::Vector real_signs = signs(Vec<Dim>::Ones());
+  // Each neighbour's test functions are computed a chunk at a time and the weights taken after
+  // the chunk, so that the products do not read test functions still in the store buffer (as in
+  // MsphScheme::particle_rates); the sum runs over the row in its order either way.
+  constexpr int chunk = 32;
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     const double hi = h_e[i];
-    Vec<Dim> wsum = Vec<Dim>::Zero(), force = Vec<Dim>::Zero();
-    typename Basis::Vector psi;
+    Vec<Dim> force = Vec<Dim>::Zero();
+    typename Basis::Vector psi[chunk];
+    Index js[chunk];
+    int pending = 0;
+    const auto add_pending = [&] {
+      for (int k = 0; k < pending; ++k) {
+        const Index j = js[k];
+        Vec<Dim> wji;
+        if (j < n) {
+          wji = Sys::weight(G[j], real_signs, psi[k], V_e[i]);
+        } else {
+          Vec<Dim> R = Vec<Dim>::Ones();
+          const std::uint32_t mask = nb.ghost_planes(j - n);
+          for (std::size_t q = 0; q < planes.size(); ++q)
+            if (mask & (1u << q)) R[planes[q].axis] = -R[planes[q].axis];
+          wji = R.cwiseProduct(Sys::weight(G[nb.ghost_source(j - n)], signs(R), psi[k], V_e[i]));
+        }
+        const double Vj = axisymmetric ? std::abs(X[j][0]) * V_e[j] : V_e[j];
+        force -= Vj * (sige[j] * wji);
+      }
+      pending = 0;
+    };
     for (const Index j : list.row(i)) {
       const Vec<Dim> d = -dom.separation(X[i], X[j]);  // x_j - x_i
-      Sys::test_functions(d, 0.5 * (hi + h_e[j]), psi);
-      wsum += Sys::weight(G[i], psi, V_e[j]);
-      Vec<Dim> wji;
-      if (j < n) {
-        wji = Sys::weight(G[j], real_signs.cwiseProduct(psi), V_e[i]);
-      } else {
-        Vec<Dim> R = Vec<Dim>::Ones();
-        const std::uint32_t mask = nb.ghost_planes(j - n);
-        for (std::size_t k = 0; k < planes.size(); ++k)
-          if (mask & (1u << k)) R[planes[k].axis] = -R[planes[k].axis];
-        wji = R.cwiseProduct(Sys::weight(G[nb.ghost_source(j - n)], signs(R).cwiseProduct(psi), V_e[i]));
-      }
-      const double Vj = axisymmetric ? std::abs(X[j][0]) * V_e[j] : V_e[j];
-      force -= Vj * (sige[j] * wji);
+      Sys::test_functions(d, 0.5 * (hi + h_e[j]), psi[pending]);
+      js[pending] = j;
+      if (++pending == chunk) add_pending();
     }
+    add_pending();
     const double inv_m = axisymmetric ? 2.0 * std::numbers::pi / s.m[i] : 1.0 / f.mu[i];
-    r.dv[i] += sige[i] * wsum / s.rho[i] + inv_m * force;
+    r.dv[i] += inv_m * force;
   }
 }
 

@@ -200,21 +200,41 @@ class MsphScheme final : public Package<Dim> {
         sys.add(Vec<Dim>::Zero(), V_e[i], h_e[i], PackedFields::Zero());
         Vec<Dim> dv_visc = Vec<Dim>::Zero();
         double de_visc = 0.0;
+        // The neighbours' terms are computed a chunk at a time and summed after the chunk (in the
+        // order of the row, the same sums as one add() per neighbour): summed at once, each sum
+        // read test functions still in the store buffer, which the processor cannot forward to
+        // the wider loads of the sums (perf annotate: a sixth of this loop's samples).
+        constexpr int chunk = 32;
+        typename Sys::Terms terms[chunk];
+        PackedFields dfe[chunk];
+        int pending = 0;
+        typename Sys::Basis::Vector psi_sum = Sys::Basis::Vector::Zero();  // the conservative form's
+        const auto sum_pending = [&] {
+          for (int k = 0; k < pending; ++k) sys.accumulate(terms[k], dfe[k]);
+          if (conservative)
+            for (int k = 0; k < pending; ++k) psi_sum += terms[k].psi;
+          pending = 0;
+        };
         for (const Index j : list.row(i)) {
           const Vec<Dim> dx = dom.separation(X[i], X[j]);  // x_i - x_j
           const double hij = 0.5 * (h_e[i] + h_e[j]);
-          sys.add(-dx, V_e[j], hij, fe(j) - fi);
+          const auto kr = Sys::Basis::template radial<K>(dx, hij);  // |dx| = |x_j - x_i|
+          sys.terms(-dx, kr, V_e[j], terms[pending]);
+          dfe[pending] = fe(j) - fi;
+          if (++pending == chunk) sum_pending();
           const Vec<Dim> vij = v_e[i] - v_e[j];
           const double vx = vij.dot(dx);
           if (vx < 0.0) {
             const double r2 = dx.squaredNorm();
             const double pij = opt_.viscosity.pi(vx, r2, hij, 0.5 * (cs_e[i] + cs_e[j]), 0.5 * (rho_e[i] + rho_e[j]));
-            const Vec<Dim> gW = K::gradW(dx, std::sqrt(r2), hij);
+            // K::gradW(dx, r, hij) from the kernel values already taken
+            const Vec<Dim> gW = kr.r > 0.0 ? Vec<Dim>((kr.dW / kr.r) * dx) : Vec<Dim>::Zero();
             const double mw = ring_weight ? mu_e[j] * ring_pair_weight(X[i][0], std::abs(X[j][0])) : mu_e[j];
             dv_visc -= mw * pij * gW;
             de_visc += 0.5 * mw * pij * vij.dot(gW);
           }
         }
+        sum_pending();
         typename Sys::GradientOperator G_local;  // the strong form's operator, for the strength test
         typename Sys::GradientOperator* const Gi = conservative ? &G_[i] : (Order == 2 ? &G_local : nullptr);
         typename Sys::Result D;
@@ -256,7 +276,9 @@ class MsphScheme final : public Package<Dim> {
         Mat<Dim> L;
         for (int a = 0; a < Dim; ++a)
           for (int b = 0; b < Dim; ++b) L(a, b) = D(1 + b, a);
-        Vec<Dim> div = Vec<Dim>::Zero();  // the conservative form adds its stress force later
+        Vec<Dim> div = Vec<Dim>::Zero();
+        // the conservative form: sigma_i sum_j w_ij here, the neighbours' part in the second pass
+        if (conservative) div = sig_[i] * sys.weight_sum(*Gi, psi_sum);
         if constexpr (NF == F)
           for (int a = 0; a < Dim; ++a)
             for (int b = 0; b < Dim; ++b) div[a] += D(1 + b, Dim + sym_index(a, b));

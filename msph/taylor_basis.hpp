@@ -77,22 +77,44 @@ struct TaylorBasis {
     }
   }
 
-  // psi~(d) for the kernel K (kernels::Kernel<Shape, Dim>) with smoothing length h, scaled with
-  // the reference length l: psi~_m = l^(Dim + |m|) psi_m.
+  // The kernel at r = |d|: W, W' and (order 2) W'', the values every test function is built from.
+  struct Radial {
+    double r = 0.0, W = 0.0, dW = 0.0, d2W = 0.0;
+  };
   template <class K>
-  static void test_functions(const Vec<Dim>& d, double h, double l, Vector& psi) {
-    const double r = d.norm();
-    const double s0 = kernels::ipow<Dim>(l);  // l^Dim
-    const double s1 = s0 * l;         // l^(Dim+1)
-    psi[0] = s0 * K::W(r, h);
+  static Radial radial(const Vec<Dim>& d, double h) {
+    Radial k;
+    k.r = d.norm();
+    if constexpr (Order == 2) {
+      K::radial(k.r, h, k.W, k.dW, k.d2W);
+    } else {
+      k.W = K::W(k.r, h);
+      k.dW = K::dWdr(k.r, h);
+    }
+    return k;
+  }
+
+  // psi~(d) for the kernel K (kernels::Kernel<Shape, Dim>) with smoothing length h, scaled with
+  // the reference length l: psi~_m = l^(Dim + |m|) psi_m, times the factor c (each entry written
+  // once: see TaylorSystem::terms).
+  template <class K>
+  static void test_functions(const Vec<Dim>& d, double h, double l, Vector& psi, double c = 1.0) {
+    test_functions(d, radial<K>(d, h), l, psi, c);
+  }
+  // The same from the kernel values k at |d| (a caller that needs them too computes them once).
+  static void test_functions(const Vec<Dim>& d, const Radial& k, double l, Vector& psi, double c = 1.0) {
+    const double r = k.r;
+    const double s0 = c * kernels::ipow<Dim>(l);  // c l^Dim
+    const double s1 = s0 * l;         // c l^(Dim+1)
+    psi[0] = s0 * k.W;
     if (r > 0.0) {
       const double inv_r = 1.0 / r;
-      const double w1 = K::dWdr(r, h);
+      const double w1 = k.dW;
       for (int a = 0; a < Dim; ++a) psi[1 + a] = s1 * w1 * d[a] * inv_r;
       if constexpr (Order == 2) {
-        const double s2 = s1 * l;  // l^(Dim+2)
+        const double s2 = s1 * l;  // c l^(Dim+2)
         const double w1_r = w1 * inv_r;                       // W'/r
-        const double radial = K::d2Wdr2(r, h) - w1_r;         // W'' - W'/r
+        const double radial = k.d2W - w1_r;                   // W'' - W'/r
         const Vec<Dim> e = d * inv_r;
         for (int a = 0; a < Dim; ++a) {
           psi[index(a, a)] = s2 * (radial * e[a] * e[a] + w1_r);
@@ -102,7 +124,7 @@ struct TaylorBasis {
     } else {
       for (int a = 0; a < Dim; ++a) psi[1 + a] = 0.0;
       if constexpr (Order == 2) {
-        const double diag = s1 * l * K::d2Wdr2(0.0, h);  // l^(Dim+2) W''(0)
+        const double diag = s1 * l * k.d2W;  // c l^(Dim+2) W''(0)
         for (int a = 0; a < Dim; ++a) {
           psi[index(a, a)] = diag;
           for (int b = a + 1; b < Dim; ++b) psi[index(a, b)] = 0.0;

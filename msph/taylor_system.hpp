@@ -90,20 +90,43 @@ class TaylorSystem {
     set_length_scale(length_scale);
   }
 
+  // One neighbour's scaled terms: V~ psi~ and P~ (see the header). terms() followed by
+  // accumulate() is add(); callers that assemble a whole row may compute the terms of every
+  // neighbour first and sum them afterwards (MsphScheme::particle_rates), which keeps the sums
+  // from reading test functions the processor has not finished storing.
+  struct Terms {
+    typename Basis::Vector psi;  // V~ psi~
+    typename Basis::Vector P;    // P~
+  };
+
   // Adds neighbour j (or i itself with d = 0): d = x_j - x_i (m), V its volume (m^Dim), h the
   // pair smoothing length h_ij (m), f its field values.
   void add(const Vec<Dim>& d, double V, double h, const Fields& f) {
     if (!(l_ > 0.0)) set_length_scale(h);
-    typename Basis::Vector P, psi;
-    Basis::monomials(d * inv_l_, P);
-    Basis::template test_functions<Kernel>(d, h, l_, psi);
-    psi *= V * inv_volume_;  // V~ psi~
+    Terms t;
+    terms(d, V, h, t);
+    accumulate(t, f);
+  }
+  // The terms of neighbour j (arguments as for add); the reference length must be set.
+  void terms(const Vec<Dim>& d, double V, double h, Terms& t) const {
+    terms(d, Basis::template radial<Kernel>(d, h), V, t);
+  }
+  // The same from the kernel values at |d| for h_ij (TaylorBasis::radial).
+  void terms(const Vec<Dim>& d, const typename Basis::Radial& k, double V, Terms& t) const {
+    Basis::monomials(d * inv_l_, t.P);
+    // V~ psi~, the factor applied as each entry is written: scaling the stored vector afterwards
+    // made its whole-vector loads wait on the single-entry stores (perf annotate: a sixth of the
+    // MSPH-2 pair loop's samples at that load)
+    Basis::test_functions(d, k, l_, t.psi, V * inv_volume_);
+  }
+  // K~ += V~ psi~ P~^T, B~ += V~ psi~ f^T.
+  void accumulate(const Terms& t, const Fields& f) {
     // written out: Eigen's outer-product update was an out-of-line call (measured with perf:
     // 8 % of an MSPH-2 run); column by column, as K_ is stored
     for (int c = 0; c < N; ++c)
-      for (int m = 0; m < N; ++m) K_(m, c) += psi[m] * P[c];
+      for (int m = 0; m < N; ++m) K_(m, c) += t.psi[m] * t.P[c];
     for (int c = 0; c < F; ++c)
-      for (int m = 0; m < N; ++m) B_(m, c) += psi[m] * f[c];
+      for (int m = 0; m < N; ++m) B_(m, c) += t.psi[m] * f[c];
   }
 
   // The gradient rows of a level's solution operator, unscaled (Dim x N): the gradient the level
@@ -126,7 +149,27 @@ class TaylorSystem {
   }
   // w_ij = G psi V.
   static Vec<Dim> weight(const GradientOperator& G, const typename Basis::Vector& psi, double V) {
-    return V * (G * psi);
+    return weight(G, Basis::Vector::Ones(), psi, V);
+  }
+  // w = V G (sg o psi): with the signs sg of a mirror (conservative_stress_force.hpp), the weight
+  // of G at the mirror image of psi's pair. Written out: Eigen's product of the two small
+  // matrices was an out-of-line call in the conservative force pass (perf: 3 % of an MSPH-2 run).
+  static Vec<Dim> weight(const GradientOperator& G, const typename Basis::Vector& sg,
+                         const typename Basis::Vector& psi, double V) {
+    Vec<Dim> w = Vec<Dim>::Zero();
+    for (int m = 0; m < N; ++m) {
+      const double pm = sg[m] * psi[m];
+      for (int a = 0; a < Dim; ++a) w[a] += G(a, m) * pm;
+    }
+    return V * w;
+  }
+  // sum_j w_ij = G sum_j V_j psi_j over the neighbours whose Terms::psi (V~ psi~ = V l^|m| psi_m)
+  // summed to psi_sum (the particle's own term left out): one product per particle instead of
+  // one weight per pair.
+  Vec<Dim> weight_sum(const GradientOperator& G, typename Basis::Vector psi_sum) const {
+    psi_sum.template segment<Dim>(1) *= inv_l_;
+    if constexpr (Order == 2) psi_sum.template tail<N - N1>() *= inv_l_ * inv_l_;
+    return G * psi_sum;
   }
 
   // Solves K D = B at the highest level whose matrix passes the condition test; f_i are the
@@ -329,63 +372,87 @@ class TaylorSystem {
   // solve and condition estimator go through its general blocked triangular solvers, which cost
   // more than the whole pair assembly of an order-2 system (measured with perf: 15 % + 5 % of an
   // MSPH-2 run). Returns 0 for a zero pivot (exactly singular), NaN for non-finite input.
-  template <int M>
-  static double invert(const Eigen::Matrix<double, M, M>& m, Eigen::Matrix<double, M, M>& inv) {
+  template <int M, class A>
+  static double invert(const A& m, Eigen::Matrix<double, M, M>& inv) {
     if constexpr (M == 1) {
       inv(0, 0) = 1.0 / m(0, 0);
       return m(0, 0) == 0.0 ? 0.0 : std::abs(m(0, 0));  // as before: |K~_11| for a 1x1 level
     } else {
-      // Plain loops over row-major copies (Eigen's row-block expressions were not inlined:
-      // measured, 5 % of an MSPH-2 run in their out-of-line calls). Columns < k of a are zero in
-      // row k at step k, so its row operations start at column k (the same bits as full rows:
-      // they would subtract f * 0).
-      double a[M][M], b[M][M];
-      for (int r = 0; r < M; ++r)
+      // Plain loops over the rows of [m | I], each row one array of 2M doubles (Eigen's row-block
+      // expressions were not inlined: measured, 5 % of an MSPH-2 run in their out-of-line calls).
+      // The rows are not moved: row k of the elimination is row idx[k]. Every update is a whole
+      // row, so that each row is stored and loaded in the same 16-byte pieces: the earlier
+      // version's row swaps and operations from the pivot column on stored single entries that
+      // the next whole-row loads could not be forwarded from (perf annotate: a fifth of this
+      // function's samples at one load). Whole rows give the same values: in row k the columns
+      // < k of m are exactly zero at step k, and x - f * 0 = x.
+      constexpr int W = 2 * M;
+      alignas(16) double a[M][W];
+      int idx[M];
+      double colsum[M] = {};  // for |m|_1
+      for (int r = 0; r < M; ++r) {
+        idx[r] = r;
         for (int c = 0; c < M; ++c) {
           a[r][c] = m(r, c);
-          b[r][c] = r == c ? 1.0 : 0.0;
+          a[r][M + c] = r == c ? 1.0 : 0.0;
+          colsum[c] += std::abs(a[r][c]);
         }
+      }
+      double n = 0.0, all = 0.0;  // all: NaN or infinite for non-finite input (std::max drops NaN)
+      for (int c = 0; c < M; ++c) {
+        n = std::max(n, colsum[c]);
+        all += colsum[c];
+      }
+      // a failed inversion leaves inv zero (never used, but defined)
+      if (!std::isfinite(all)) {
+        inv.setZero();
+        return std::nan("");
+      }
       for (int k = 0; k < M; ++k) {
         int p = k;
         for (int r = k + 1; r < M; ++r)
-          if (std::abs(a[r][k]) > std::abs(a[p][k])) p = r;
-        if (!(a[p][k] != 0.0)) return std::abs(a[p][k]) == 0.0 ? 0.0 : std::nan("");
-        if (p != k)
-          for (int c = 0; c < M; ++c) {
-            std::swap(a[p][c], a[k][c]);
-            std::swap(b[p][c], b[k][c]);
-          }
-        const double d = 1.0 / a[k][k];
-        for (int c = k; c < M; ++c) a[k][c] *= d;
-        for (int c = 0; c < M; ++c) b[k][c] *= d;
-        for (int r = 0; r < M; ++r) {
-          if (r == k) continue;
-          const double f = a[r][k];
-          if (f == 0.0) continue;
-          for (int c = k; c < M; ++c) a[r][c] -= f * a[k][c];
-          for (int c = 0; c < M; ++c) b[r][c] -= f * b[k][c];
+          if (std::abs(a[idx[r]][k]) > std::abs(a[idx[p]][k])) p = r;
+        const double piv = a[idx[p]][k];
+        if (!(piv != 0.0)) {
+          inv.setZero();
+          return std::abs(piv) == 0.0 ? 0.0 : std::nan("");
         }
+        std::swap(idx[p], idx[k]);
+        const double d = 1.0 / piv;
+        alignas(16) double row[W];  // the scaled pivot row, a copy (no aliasing with a)
+        for (int c = 0; c < W; ++c) row[c] = a[idx[k]][c] * d;
+        for (int r = 0; r < M; ++r) {
+          if (r == idx[k]) continue;
+          const double f = a[r][k];
+          for (int c = 0; c < W; ++c) a[r][c] -= f * row[c];
+        }
+        for (int c = 0; c < W; ++c) a[idx[k]][c] = row[c];
       }
-      for (int r = 0; r < M; ++r)
-        for (int c = 0; c < M; ++c) inv(r, c) = b[r][c];
-      const double n = m.cwiseAbs().colwise().sum().maxCoeff();
-      const double ni = inv.cwiseAbs().colwise().sum().maxCoeff();
+      double ni = 0.0;  // |m^-1|_1
+      for (int c = 0; c < M; ++c) {
+        double sum = 0.0;
+        for (int r = 0; r < M; ++r) {
+          inv(r, c) = a[idx[r]][M + c];
+          sum += std::abs(inv(r, c));
+        }
+        ni = std::max(ni, sum);
+        all += sum;
+      }
+      if (!std::isfinite(all)) return std::nan("");
       return 1.0 / (n * ni);
     }
   }
 
   template <int M, class A>
   static double rcond_of(const A& a) {
-    const Eigen::Matrix<double, M, M> m = a;
     Eigen::Matrix<double, M, M> inv;
-    return invert<M>(m, inv);
+    return invert<M>(a, inv);
   }
 
   // x = a^-1 b (and the inverse) if a passes the condition test and x is finite.
   template <int M, class A, class Bm, class X>
   static bool solve_block(const A& a, const Bm& b, X& x, double rcond_min, Eigen::Matrix<double, M, M>& inv) {
-    const Eigen::Matrix<double, M, M> m = a;
-    const double rc = invert<M>(m, inv);
+    const double rc = invert<M>(a, inv);
     if (!(rc >= rcond_min)) return false;  // also rejects NaN
     x.noalias() = inv * b;
     return x.allFinite();

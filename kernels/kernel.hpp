@@ -60,7 +60,12 @@ struct Kernel {
   // Gradient with respect to x_i of W(|x_i - x_j|, h); dx = x_i - x_j, r = |dx|.
   static Vec<Dim> gradW(const Vec<Dim>& dx, double r, double h) {
     if (!(r > 0.0)) return Vec<Dim>::Zero();
-    return (dWdr(r, h) / r) * dx;
+    return gradient(dx, r, dWdr(r, h));
+  }
+  // The same from dW/dr already taken at r (0 at r = 0).
+  static Vec<Dim> gradient(const Vec<Dim>& dx, double r, double dwdr) {
+    if (!(r > 0.0)) return Vec<Dim>::Zero();
+    return (dwdr / r) * dx;
   }
 };
 

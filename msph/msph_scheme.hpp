@@ -227,8 +227,7 @@ class MsphScheme final : public Package<Dim> {
           if (vx < 0.0) {
             const double r2 = dx.squaredNorm();
             const double pij = opt_.viscosity.pi(vx, r2, hij, 0.5 * (cs_e[i] + cs_e[j]), 0.5 * (rho_e[i] + rho_e[j]));
-            // K::gradW(dx, r, hij) from the kernel values already taken
-            const Vec<Dim> gW = kr.r > 0.0 ? Vec<Dim>((kr.dW / kr.r) * dx) : Vec<Dim>::Zero();
+            const Vec<Dim> gW = K::gradient(dx, kr.r, kr.dW);  // K::gradW from the values taken
             const double mw = ring_weight ? mu_e[j] * ring_pair_weight(X[i][0], std::abs(X[j][0])) : mu_e[j];
             dv_visc -= mw * pij * gW;
             de_visc += 0.5 * mw * pij * vij.dot(gW);

@@ -8,9 +8,13 @@
 // (the first term is added by the first pass, where the operator is solved: TaylorSystem::weight_sum;
 // here the second)
 // with V_j / m_i = V_j / mu_i in plane geometry and 2 pi |r_j| V_j / m_i (the ring volume of j
-// over the ring mass of i; V_j is its area) in the axisymmetric mode. For a ghost j of particle p
+// over the ring mass of i; V_j is its area) in the axisymmetric mode. The first pass keeps each
+// particle's stress operator T_j = sigma_j G_j (Dim x N), so that a pair costs one product:
+//   sigma_j w_ji = V_i T_j psi(x_i - x_j, h_ij),
+// and V_i, the same for the whole row, is applied once after the sum. For a ghost j of particle p
 // mirrored by the sign flips R (R = I, p = j for a real j), w_ji = R G_p psi(R (x_i - x_j)) V_i:
-// its source's operator at the mirror image of i. One psi serves both weights of a pair:
+// its source's operator at the mirror image of i, and its stress is R sigma_p R, so
+// sigma_j w_ji = R T_p psi(R (x_i - x_j)) V_i (R R = I). One psi serves both weights of a pair:
 // psi_m(-R d) = s_m psi_m(d), s = +1 for the value, -R_a for the gradient entry a and R_a R_b for
 // the second derivative ab. A gather over each particle's row: thread-parallel, and the same bits
 // on any number of threads.
@@ -26,14 +30,12 @@
 
 namespace msph {
 
-// Sys: the TaylorSystem whose operators G holds (one per real particle); sige: the in-plane
-// stress sigma over particles and ghosts; f: the extended masses, smoothing lengths and volumes
-// of the evaluation.
+// Sys: the TaylorSystem of the operators; T: sigma_j G_j of every real particle (first pass);
+// f: the extended masses, smoothing lengths and volumes of the evaluation.
 template <class Sys, int Dim>
 void add_conservative_stress_force(const NeighbourSearch<Dim>& nb, const NeighbourFields<Dim>& f,
-                                   const std::vector<typename Sys::GradientOperator>& G,
-                                   const std::vector<Mat<Dim>>& sige, bool axisymmetric,
-                                   const ParticleState<Dim>& s, Rates<Dim>& r) {
+                                   const std::vector<typename Sys::GradientOperator>& T,
+                                   bool axisymmetric, const ParticleState<Dim>& s, Rates<Dim>& r) {
   using Basis = typename Sys::Basis;
   const std::size_t n = s.size();
   const NeighbourList& list = nb.list();
@@ -53,32 +55,30 @@ void add_conservative_stress_force(const NeighbourSearch<Dim>& nb, const Neighbo
     return sg;
   };
   const typename Basis::Vector real_signs = signs(Vec<Dim>::Ones());
-  // Each neighbour's test functions are computed a chunk at a time and the weights taken after
+  // Each neighbour's test functions are computed a chunk at a time and the products taken after
   // the chunk, so that the products do not read test functions still in the store buffer (as in
   // MsphScheme::particle_rates); the sum runs over the row in its order either way.
   constexpr int chunk = 32;
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     const double hi = h_e[i];
-    Vec<Dim> force = Vec<Dim>::Zero();
+    Vec<Dim> force = Vec<Dim>::Zero();  // sum_j V_j T_j psi_ji
     typename Basis::Vector psi[chunk];
     Index js[chunk];
     int pending = 0;
     const auto add_pending = [&] {
       for (int k = 0; k < pending; ++k) {
         const Index j = js[k];
-        Vec<Dim> wji;
+        const double Vj = axisymmetric ? std::abs(X[j][0]) * V_e[j] : V_e[j];
         if (j < n) {
-          wji = Sys::weight(G[j], real_signs, psi[k], V_e[i]);
+          force += Sys::weight(T[j], real_signs, psi[k], Vj);
         } else {
           Vec<Dim> R = Vec<Dim>::Ones();
           const std::uint32_t mask = nb.ghost_planes(j - n);
           for (std::size_t q = 0; q < planes.size(); ++q)
             if (mask & (1u << q)) R[planes[q].axis] = -R[planes[q].axis];
-          wji = R.cwiseProduct(Sys::weight(G[nb.ghost_source(j - n)], signs(R), psi[k], V_e[i]));
+          force += R.cwiseProduct(Sys::weight(T[nb.ghost_source(j - n)], signs(R), psi[k], Vj));
         }
-        const double Vj = axisymmetric ? std::abs(X[j][0]) * V_e[j] : V_e[j];
-        force -= Vj * (sige[j] * wji);
       }
       pending = 0;
     };
@@ -90,7 +90,7 @@ void add_conservative_stress_force(const NeighbourSearch<Dim>& nb, const Neighbo
     }
     add_pending();
     const double inv_m = axisymmetric ? 2.0 * std::numbers::pi / s.m[i] : 1.0 / f.mu[i];
-    r.dv[i] += inv_m * force;
+    r.dv[i] -= (inv_m * V_e[i]) * force;
   }
 }
 

@@ -86,14 +86,14 @@ class MsphScheme final : public Package<Dim> {
     f_.extend_state(nb_, s);
     const bool conservative = opt_.msph_form == MsphForm::conservative;
     if (traction_free_ && !conservative) free_surface_tractions(s);
-    nb_.extend(sig_, sige_, reflect_tensor<Mat<Dim>>);
     if (conservative) {
       // the Taylor systems only need the velocity (the stress enters through the operators)
-      G_.resize(n);
+      T_.resize(n);
       particle_rates<Dim>(s, r, [this](std::size_t j) { return Eigen::Matrix<double, 1, Dim>(f_.v[j].transpose()); });
-      add_conservative_stress_force<System>(nb_, f_, G_, sige_, opt_.axisymmetric, s, r);
+      add_conservative_stress_force<System>(nb_, f_, T_, opt_.axisymmetric, s, r);
     } else {
       // the fields of every particle and ghost packed once (each is read by all its neighbours)
+      nb_.extend(sig_, sige_, reflect_tensor<Mat<Dim>>);
       fe_.resize(sige_.size());
 #pragma omp parallel for schedule(static)
       for (std::size_t j = 0; j < fe_.size(); ++j) fe_[j] = pack(f_.v[j], sige_[j]);
@@ -165,7 +165,7 @@ class MsphScheme final : public Package<Dim> {
 
   // The Taylor systems of every particle, solved for the NF fields fe(j) of particle or ghost j
   // (F: velocity and stress packed, the strong form; Dim: velocity only, the conservative form,
-  // which keeps each particle's gradient operator in G_), and the rates that follow from them;
+  // which keeps each particle's stress operator sigma_i G_i in T_), and the rates that follow from them;
   // the artificial viscosity on the same pass over the pairs.
   template <int NF, class FieldsOf>
   void particle_rates(ParticleState<Dim>& s, Rates<Dim>& r, FieldsOf fe) {
@@ -182,7 +182,7 @@ class MsphScheme final : public Package<Dim> {
     const std::vector<Vec<Dim>>& v_e = f_.v;
     const std::vector<double>& V_e = f_.V;
     const Vec<Dim>* const X = nb_.positions(s);
-    const bool conservative = NF == Dim;
+    constexpr bool conservative = NF == Dim;
     const bool ring_weight = conservative && opt_.axisymmetric;  // see the header
     FallbackCounts counts;
     std::size_t fell = 0, fell_example = n;  // fell below the level asked for (guarded runs)
@@ -195,9 +195,10 @@ class MsphScheme final : public Package<Dim> {
 #pragma omp for schedule(dynamic, 256)
       for (std::size_t i = 0; i < n; ++i) {
         const PackedFields fi = fe(i);
-        Sys sys;
-        sys.reset(h_e[i]);
-        sys.add(Vec<Dim>::Zero(), V_e[i], h_e[i], PackedFields::Zero());
+        Sys sys(h_e[i]);
+        typename Sys::Terms self;  // i itself (d = 0)
+        sys.terms(Vec<Dim>::Zero(), V_e[i], h_e[i], self);
+        sys.accumulate(self, PackedFields::Zero());
         Vec<Dim> dv_visc = Vec<Dim>::Zero();
         double de_visc = 0.0;
         // The neighbours' terms are computed a chunk at a time and summed after the chunk (in the
@@ -208,11 +209,8 @@ class MsphScheme final : public Package<Dim> {
         typename Sys::Terms terms[chunk];
         PackedFields dfe[chunk];
         int pending = 0;
-        typename Sys::Basis::Vector psi_sum = Sys::Basis::Vector::Zero();  // the conservative form's
         const auto sum_pending = [&] {
           for (int k = 0; k < pending; ++k) sys.accumulate(terms[k], dfe[k]);
-          if (conservative)
-            for (int k = 0; k < pending; ++k) psi_sum += terms[k].psi;
           pending = 0;
         };
         for (const Index j : list.row(i)) {
@@ -235,7 +233,7 @@ class MsphScheme final : public Package<Dim> {
         }
         sum_pending();
         typename Sys::GradientOperator G_local;  // the strong form's operator, for the strength test
-        typename Sys::GradientOperator* const Gi = conservative ? &G_[i] : (Order == 2 ? &G_local : nullptr);
+        typename Sys::GradientOperator* const Gi = conservative ? &T_[i] : (Order == 2 ? &G_local : nullptr);
         typename Sys::Result D;
         bool at_surface = false;
         if constexpr (Order == 2) {
@@ -276,8 +274,13 @@ class MsphScheme final : public Package<Dim> {
         for (int a = 0; a < Dim; ++a)
           for (int b = 0; b < Dim; ++b) L(a, b) = D(1 + b, a);
         Vec<Dim> div = Vec<Dim>::Zero();
-        // the conservative form: sigma_i sum_j w_ij here, the neighbours' part in the second pass
-        if (conservative) div = sig_[i] * sys.weight_sum(*Gi, psi_sum);
+        if constexpr (conservative) {
+          // the conservative form keeps T_i = sigma_i G_i for the second pass
+          // (conservative_stress_force.hpp) and adds sigma_i sum_j w_ij = T_i sum_j V_j psi_ij here;
+          // the neighbours' sum_j V~ psi~ is the constant column of K~ (P~_0 = 1) less i's own term
+          *Gi = sig_[i] * *Gi;
+          div = sys.weight_sum(*Gi, sys.scaled_matrix().col(0) - self.psi);
+        }
         if constexpr (NF == F)
           for (int a = 0; a < Dim; ++a)
             for (int b = 0; b < Dim; ++b) div[a] += D(1 + b, Dim + sym_index(a, b));
@@ -338,7 +341,9 @@ class MsphScheme final : public Package<Dim> {
   NeighbourFields<Dim> f_;
   std::vector<Mat<Dim>> sig_, sige_;
   std::vector<Fields> fe_;  // pack(v, sigma) over particles and ghosts
-  std::vector<typename System::GradientOperator> G_;  // conservative form: each particle's operator
+  // conservative form: each particle's stress operator T_i = sigma_i G_i (G_i its gradient
+  // operator, TaylorSystem::GradientOperator), as the second pass uses it
+  std::vector<typename System::GradientOperator> T_;
   FallbackCounts last_counts_;
   std::size_t fell_ = 0, fell_example_ = 0;
   bool traction_free_ = true;

@@ -78,6 +78,12 @@ class TaylorSystem {
   using Level = CorrectionLevel;
   static constexpr Level top_level = Order == 2 ? Level::order2 : Level::order1;
 
+  // Empty; the reference length is taken from the next add().
+  TaylorSystem() = default;
+  // Empty, with the reference length l > 0 (m): reset(l) without clearing twice (one system
+  // per particle in the MSPH pair loop, where the second clearing cost 3 % of an MSPH-2 run).
+  explicit TaylorSystem(double length_scale) { set_length_scale(length_scale); }
+
   // Clears K and B; the reference length is taken from the next add().
   void reset() {
     K_.setZero();
@@ -163,7 +169,8 @@ class TaylorSystem {
     }
     return V * w;
   }
-  // sum_j w_ij = G sum_j V_j psi_j over the neighbours whose Terms::psi (V~ psi~ = V l^|m| psi_m)
+  // sum_j w_ij = G sum_j V_j psi_j (G any Dim x N map: with sigma_i G it gives sigma_i sum_j w_ij)
+  // over the neighbours whose Terms::psi (V~ psi~ = V l^|m| psi_m)
   // summed to psi_sum (the particle's own term left out): one product per particle instead of
   // one weight per pair.
   Vec<Dim> weight_sum(const GradientOperator& G, typename Basis::Vector psi_sum) const {
@@ -421,8 +428,10 @@ class TaylorSystem {
         const double d = 1.0 / piv;
         alignas(16) double row[W];  // the scaled pivot row, a copy (no aliasing with a)
         for (int c = 0; c < W; ++c) row[c] = a[idx[k]][c] * d;
+        // every row, the pivot row too (its result is overwritten next): no branch on idx[k] in
+        // the loop, whose trip count is then fixed (the same bits; session 15 could not measure
+        // its effect on run time, within 1 % on this machine)
         for (int r = 0; r < M; ++r) {
-          if (r == idx[k]) continue;
           const double f = a[r][k];
           for (int c = 0; c < W; ++c) a[r][c] -= f * row[c];
         }

@@ -23,8 +23,10 @@ for p in $problems; do
   case $p in
     elastic_wave)
       # closed form c_l = 6086 m/s; the strip widened to 0.4 mm (a periodic width must exceed twice
-      # the support: 3.9 dx for the 3h kernels at h/dx = 1.3), spacings that divide it: 8, 10, 16 rows
-      w=(--set "domain.upper=[1.0,4.0e-4]" --set "bodies.0.upper=[0.010,4.0e-4]" --set "boundaries.0.upper=[6.0e-5,4.0e-4]"
+      # the support: 3.9 dx for the 3h kernels at h/dx = 1.3), spacings that divide it: 8, 10, 16 rows;
+      # no neighbour skin: the skin's 20 % larger cells (CellList) exceed half of 0.4 mm for the 3h
+      # kernels at 50 um, and the skin changes the cost only, not the results
+      w=(--set scheme.neighbour_skin=0 --set "domain.upper=[1.0,4.0e-4]" --set "bodies.0.upper=[0.010,4.0e-4]" --set "boundaries.0.upper=[6.0e-5,4.0e-4]"
          --set "measurements.0.probe_a=[0.003,2.0e-4]" --set "measurements.0.probe_b=[0.007,2.0e-4]")
       "$msph" sweep verification/elastic_wave/plane_strain.toml --out "$out/elastic_wave" "${common[@]}" "${w[@]}" \
         --vary "scheme.kernel=$kernels_all" --vary "$methods" --vary "bodies.0.spacing=5.0e-5,4.0e-5,2.5e-5" \

@@ -428,10 +428,8 @@ class TaylorSystem {
         const double d = 1.0 / piv;
         alignas(16) double row[W];  // the scaled pivot row, a copy (no aliasing with a)
         for (int c = 0; c < W; ++c) row[c] = a[idx[k]][c] * d;
-        // every row, the pivot row too (its result is overwritten next): no branch on idx[k] in
-        // the loop, whose trip count is then fixed (the same bits; session 15 could not measure
-        // its effect on run time, within 1 % on this machine)
         for (int r = 0; r < M; ++r) {
+          if (r == idx[k]) continue;
           const double f = a[r][k];
           for (int c = 0; c < W; ++c) a[r][c] -= f * row[c];
         }

@@ -250,7 +250,7 @@ int check_command(const std::string& file, const std::vector<std::string>& overr
       const TimeStepVote v = sim.vote();
       const std::size_t n = sim.state.size();
       // pairs seen by the real particles (ghost rows excluded)
-      const std::size_t pairs = n ? sim.neighbours->list().offset[n] : 0;
+      const std::size_t pairs = n ? sim.neighbours->list().pairs(n) : 0;
       const int copies = 1 + sim.integrator->evaluations_per_step();  // state + rates per stage
       const double bytes = double(state_bytes(sim.state)) * copies + pairs * sizeof(Index) +
                            (n + 1) * sizeof(std::size_t);

@@ -355,6 +355,7 @@ void CellList<Dim>::neighbours(NeighbourList& out) const {
   const std::size_t n = order_.size();
   out.offset.resize(n + 1);
   out.offset[0] = 0;
+  out.length.clear();  // full rows
   const bool periodic = domain_.any_periodic();
 
   if (periodic) {

@@ -2,6 +2,7 @@
 // Full neighbour lists in compressed-row form: row i holds every j != i that interacts with i,
 // so each pair appears twice (i->j and j->i). Within a row the indices ascend.
 #include <cstddef>
+#include <numeric>
 #include <vector>
 
 #include "core/types.hpp"
@@ -22,8 +23,13 @@ void resize_for_overwrite(std::vector<T>& v, std::size_t n) {
 }
 
 struct NeighbourList {
-  std::vector<std::size_t> offset;  // size n+1; row i is index[offset[i] .. offset[i+1])
+  std::vector<std::size_t> offset;  // size rows+1; row i is stored in index[offset[i] .. offset[i+1])
   std::vector<Index> index;         // concatenated rows
+  // Rows that fill only the start of their storage: row i is index[offset[i] .. offset[i] +
+  // length[i]) for the length.size() rows that have one (a candidate list filtered in place by
+  // NeighbourSearch with a skin; the storage past a row's end holds its candidates out of range).
+  // Empty: every row fills its storage.
+  std::vector<Index> length;
 
   // Contiguous view of one row.
   struct Row {
@@ -36,14 +42,22 @@ struct NeighbourList {
     Index operator[](std::size_t k) const { return b[k]; }
   };
 
-  // Number of particles n.
-  std::size_t size() const { return offset.empty() ? 0 : offset.size() - 1; }
-  // Total stored entries (twice the number of distinct pairs).
-  std::size_t pairs() const { return offset.empty() ? 0 : offset.back(); }
+  // Number of rows n.
+  std::size_t size() const {
+    if (!length.empty()) return length.size();
+    return offset.empty() ? 0 : offset.size() - 1;
+  }
+  // Entries of the first `rows` rows.
+  std::size_t pairs(std::size_t rows) const {
+    if (length.empty()) return offset.empty() ? 0 : offset[rows];
+    return std::accumulate(length.begin(), length.begin() + static_cast<std::ptrdiff_t>(rows), std::size_t{0});
+  }
+  // Total entries (twice the number of distinct pairs).
+  std::size_t pairs() const { return pairs(size()); }
 
   Row row(std::size_t i) const {
-    const Index* base = index.data();
-    return Row{base + offset[i], base + offset[i + 1]};
+    const Index* b = index.data() + offset[i];
+    return Row{b, length.empty() ? index.data() + offset[i + 1] : b + length[i]};
   }
 };
 

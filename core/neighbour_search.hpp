@@ -20,14 +20,18 @@
 // which guarantees that every pair within kappa (h_i + h_j) / 2 now was within
 // kappa (H0_i + H0_j) / 2 at the build (triangle inequality, summed over i and j; ghosts move
 // with their sources). Each evaluation then only refreshes the ghost positions and filters the
-// candidates by the exact criterion above (and the walls' p >= 0 rule): the filtered rows are
-// the rows a rebuild would give, in the same ascending order, so a run with a skin has the
-// same bits as one without (asserted in test_restart). The trade: a filter pass over
-// (1 + s)^d times the pairs per evaluation instead of a cell sweep, and a rebuild when the
-// fastest particle has moved (kappa/2) s h.
+// candidates by the exact criterion above (and the walls' p >= 0 rule), in place: each candidate
+// row holds the partners in range first, ascending, then the others, ascending, and the list's
+// row is its first part (NeighbourList::length), so that no second copy of the pairs is kept.
+// The filtered rows are the rows a rebuild would give, in the same ascending order, so a run
+// with a skin has the same bits as one without (asserted in test_restart). The trade: a filter
+// pass over (1 + s)^d times the pairs per evaluation instead of a cell sweep, and a rebuild when
+// the fastest particle has moved (kappa/2) s h.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
+
+#include <omp.h>
 
 #include "core/cell_list.hpp"
 #include "core/domain.hpp"
@@ -53,11 +57,11 @@ class NeighbourSearch final : public Package<Dim> {
     if (domain_.any_periodic())
       for (auto& x : s.x) domain_.wrap(x);
     if (skin_ > 0.0) {
-      if (!(valid_ && s.size() == n_ && candidates_valid(s))) build(s, candidates_);
+      if (!(valid_ && s.size() == n_ && candidates_valid(s))) build(s);
       refresh_ghosts(s);
       filter();
     } else {
-      build(s, list_);
+      build(s);
     }
     if (separate_bodies_) split_by_body(s);
   }
@@ -81,7 +85,7 @@ class NeighbourSearch final : public Package<Dim> {
   bool separate_bodies() const { return separate_bodies_; }
   const NeighbourList& contact_list() const { return contact_; }
 
-  const NeighbourList& list() const { return list_; }
+  const NeighbourList& list() const { return separate_bodies_ ? same_ : list_; }
   const Domain<Dim>& domain() const { return domain_; }
   double kappa() const { return kappa_; }
   const std::vector<MirrorPlane>& planes() const { return planes_; }
@@ -121,9 +125,10 @@ class NeighbourSearch final : public Package<Dim> {
   }
 
  private:
-  // Cell search into out: ghosts of every plane, then the lists for h (no skin) or the
-  // candidates for H = (1 + skin) h, whose positions and h are kept as x0_, h0_.
-  void build(const ParticleState<Dim>& s, NeighbourList& out) {
+  // Cell search into list_: ghosts of every plane, then the lists for h (no skin) or the
+  // candidates for H = (1 + skin) h, whose positions and h are kept as x0_, h0_ (each real
+  // particle's row then starts as all of its candidates, for filter() to split).
+  void build(const ParticleState<Dim>& s) {
     ++builds_;
     n_ = s.size();
     src_.clear();
@@ -164,7 +169,11 @@ class NeighbourSearch final : public Package<Dim> {
         for (double& h : he_) h *= grow;
       cells_.build(xe_, he_, kappa_, domain_);
     }
-    cells_.neighbours(out);
+    cells_.neighbours(list_);
+    if (candidates) {
+      list_.length.resize(n_);
+      for (std::size_t i = 0; i < n_; ++i) list_.length[i] = static_cast<Index>(list_.offset[i + 1] - list_.offset[i]);
+    }
   }
 
   // True while |x_i - x0_i| + (kappa/2) h_i <= (kappa/2) (1 + skin) h0_i for every particle
@@ -215,10 +224,11 @@ class NeighbourSearch final : public Package<Dim> {
   }
 
   // The exact lists from the candidates: |x_i - x_j|^2 < (kappa (h_i + h_j) / 2)^2 with the
-  // operations of the cell list (CellList::sweep), active partners only. Two parallel passes
-  // and no serial one but the prefix sum of the counts: the first marks each candidate kept or
-  // not (branch-free) and counts the rows, the second copies the kept candidates to their final
-  // places (see copy_kept).
+  // operations of the cell list (CellList::sweep), active partners only, in one parallel pass
+  // over the rows. A row whose kept set is unchanged is only counted; one that changed is
+  // rewritten as the merge of its two ascending parts (kept before, not kept before), each
+  // candidate routed by its new mark, which keeps both new parts ascending. (After a rebuild
+  // every candidate counts as kept before, so the first filter splits each row.)
   void filter() {
     if (domain_.any_periodic()) filter_rows<true>();
     else filter_rows<false>();
@@ -226,84 +236,88 @@ class NeighbourSearch final : public Package<Dim> {
   template <bool Periodic>
   void filter_rows() {
     const double half_kappa = 0.5 * kappa_;
-    const std::size_t* const co = candidates_.offset.data();
-    const Index* const cand = candidates_.index.data();
+    const std::size_t* const co = list_.offset.data();
+    Index* const cand = list_.index.data();
+    Index* const length = list_.length.data();
     const Vec<Dim>* const x = xe_.data();
     const double* const h = he_.data();
     const std::uint8_t* const active = active_.data();
-    resize_for_overwrite(keep_, candidates_.pairs());
-    list_.offset.resize(n_ + 1);
-    std::uint8_t* const keep = keep_.data();
-    std::size_t* const offset = list_.offset.data();
-#pragma omp parallel for schedule(dynamic, filter_chunk)
-    for (std::size_t i = 0; i < n_; ++i) {
-      const Vec<Dim> xi = x[i];
-      const double hi = h[i];
-      std::size_t count = 0;
-      for (std::size_t k = co[i]; k < co[i + 1]; ++k) {
-        const Index j = cand[k];
-        Vec<Dim> d;
-        if constexpr (Periodic) d = domain_.separation(xi, x[j]);
-        else d = xi - x[j];
-        const double r = half_kappa * (hi + h[j]);
-        const std::uint8_t in = (d.squaredNorm() < r * r) & (active[j] != 0);
-        keep[k] = in;
-        count += in;
-      }
-      offset[i + 1] = count;
-    }
-    offset[0] = 0;
-    for (std::size_t i = 0; i < n_; ++i) offset[i + 1] += offset[i];
-    resize_for_overwrite(list_.index, offset[n_]);
-    copy_kept();
-  }
-
-  // list_.index[offset[i] ..) = the kept candidates of row i, in order, by chunks of rows
-  // [i0, i1) taken dynamically by the threads (cores of unequal speed: on the 2-core development
-  // machine, whose cores differ by about 8 %, static blocks left one waiting). Within a chunk each row is written branch-free
-  // (out[w] = j; w += keep), which may also write slot offset[i + 1], one past the row's end: the
-  // first slot of the next non-empty row, which rewrites it later in the same thread, provided
-  // that row is in the chunk (offset[i + 1] < offset[i1]). Rows without such a successor copy
-  // with a branch.
-  void copy_kept() {
-    const std::size_t* const co = candidates_.offset.data();
-    const Index* const cand = candidates_.index.data();
-    const std::uint8_t* const keep = keep_.data();
-    const std::size_t* const offset = list_.offset.data();
-    Index* const out = list_.index.data();
-    const std::size_t chunks = (n_ + filter_chunk - 1) / filter_chunk;
-#pragma omp parallel for schedule(dynamic, 1)
-    for (std::size_t c = 0; c < chunks; ++c) {
-      const std::size_t i0 = c * filter_chunk, i1 = std::min(n_, i0 + filter_chunk);
-      const std::size_t chunk_end = offset[i1];
-      for (std::size_t i = i0; i < i1; ++i) {
-        std::size_t w = offset[i];
-        if (offset[i + 1] < chunk_end) {
-          for (std::size_t k = co[i]; k < co[i + 1]; ++k) {
-            out[w] = cand[k];
-            w += keep[k];
-          }
-        } else {
-          for (std::size_t k = co[i]; k < co[i + 1]; ++k)
-            if (keep[k]) out[w++] = cand[k];
+    if (scratch_.size() < static_cast<std::size_t>(omp_get_max_threads())) scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+#pragma omp parallel
+    {
+      RowScratch& sc = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(dynamic, filter_chunk)
+      for (std::size_t i = 0; i < n_; ++i) {
+        Index* const row = cand + co[i];
+        const std::size_t size = co[i + 1] - co[i], before = length[i];
+        const Vec<Dim> xi = x[i];
+        const double hi = h[i];
+        auto in_range = [&](Index j) -> std::size_t {
+          Vec<Dim> d;
+          if constexpr (Periodic) d = domain_.separation(xi, x[j]);
+          else d = xi - x[j];
+          const double r = half_kappa * (hi + h[j]);
+          return (d.squaredNorm() < r * r) & (active[j] != 0);
+        };
+        if (sc.mark.size() < size) {
+          sc.mark.resize(size);
+          sc.merged.resize(size);
         }
+        std::uint8_t* const mark = sc.mark.data();
+        std::size_t left = 0, entered = 0;  // kept before and not now, and the reverse
+        for (std::size_t k = 0; k < before; ++k) {
+          mark[k] = static_cast<std::uint8_t>(in_range(row[k]));
+          left += 1u - mark[k];
+        }
+        for (std::size_t k = before; k < size; ++k) {
+          mark[k] = static_cast<std::uint8_t>(in_range(row[k]));
+          entered += mark[k];
+        }
+        const std::size_t kept = before - left + entered;
+        length[i] = static_cast<Index>(kept);
+        if (left + entered != 0) merge_row(row, size, before, kept, mark, sc.merged.data());
       }
     }
   }
 
+  // row[0 .. before) and row[before .. size) ascend; out gets every entry in ascending order,
+  // those with mark 1 at out[0 .. kept), the others at out[kept .. size); then row = out.
+  static void merge_row(Index* row, std::size_t size, std::size_t before, std::size_t kept, const std::uint8_t* mark,
+                        Index* out) {
+    // Branch-free: which part's head is smaller, and whether it is kept, are unpredictable.
+    std::size_t p = 0, q = before, in = 0, off = kept;
+    auto put = [&](std::size_t k) {
+      const std::size_t m = mark[k];
+      out[m ? in : off] = row[k];
+      in += m;
+      off += 1 - m;
+    };
+    while (p < before && q < size) {
+      const std::size_t first = row[p] < row[q];
+      put(first ? p : q);
+      p += first;
+      q += 1 - first;
+    }
+    while (p < before) put(p++);
+    while (q < size) put(q++);
+    std::copy(out, out + size, row);
+  }
+
+  // same_ (what list() then gives) and contact_ from list_; kept between steps: no allocation
+  // once sized.
   void split_by_body(const ParticleState<Dim>& s) {
     auto body_of = [&](Index j) { return s.body[j < n_ ? j : src_[j - n_]]; };
-    NeighbourList& same = same_;  // scratch kept between steps: no allocation once sized
-    same.offset.assign(n_ + 1, 0);
+    same_.offset.assign(n_ + 1, 0);
     contact_.offset.assign(n_ + 1, 0);
-    same.index.clear();
+    same_.index.clear();
     contact_.index.clear();
+    same_.length.clear();
+    contact_.length.clear();
     for (std::size_t i = 0; i < n_; ++i) {
-      for (const Index j : list_.row(i)) (body_of(j) == s.body[i] ? same : contact_).index.push_back(j);
-      same.offset[i + 1] = same.index.size();
+      for (const Index j : list_.row(i)) (body_of(j) == s.body[i] ? same_ : contact_).index.push_back(j);
+      same_.offset[i + 1] = same_.index.size();
       contact_.offset[i + 1] = contact_.index.size();
     }
-    std::swap(list_, same);
   }
 
  public:
@@ -322,16 +336,20 @@ class NeighbourSearch final : public Package<Dim> {
   double kappa_;
   std::vector<MirrorPlane> planes_;
   CellList<Dim> cells_;
-  NeighbourList list_, contact_, same_, candidates_;
+  NeighbourList list_, contact_, same_;  // list_: the exact rows, or (skin) the candidates filtered in place
   bool separate_bodies_ = false;
   std::size_t n_ = 0;
   double skin_ = 0.0;
-  bool valid_ = false;  // candidates_ usable (skin > 0; reset on reorder and removal)
+  bool valid_ = false;  // the candidate rows usable (skin > 0; reset on reorder and removal)
   std::size_t builds_ = 0;
   std::vector<Vec<Dim>> x0_;  // positions and h at the last candidate build
   std::vector<double> h0_;
   std::vector<std::uint8_t> active_;  // 0: a ghost across a wall of a source in tension
-  std::vector<std::uint8_t> keep_;    // per candidate: 1 if in the filtered list
+  struct RowScratch {  // per thread, for filter(): a row's marks and its merged order
+    std::vector<std::uint8_t> mark;
+    std::vector<Index> merged;
+  };
+  std::vector<RowScratch> scratch_;
   static constexpr std::size_t filter_chunk = 1024;  // rows per dynamically scheduled chunk of the filter
   std::vector<Vec<Dim>> xe_;  // particles then ghosts: positions and h (skin mode: current, after refresh_ghosts)
   std::vector<double> he_;

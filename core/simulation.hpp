@@ -488,6 +488,58 @@ struct Simulation {
     return v.empty() ? nullptr : reinterpret_cast<double*>(v.data());
   }
 
+  // The names of the material history fields, one per line (a checkpoint's must match the scene's).
+  std::string internal_names() const {
+    std::string names;
+    for (const auto& [name, f] : state.internal) names += name + "\n";
+    return names;
+  }
+
+  // The particle fields and run counters of a checkpoint, one list for write_checkpoint (Io =
+  // CheckpointSave) and restore (CheckpointLoad, after the state is sized), so that the two
+  // cannot drift apart.
+  template <class Io>
+  void checkpoint_entries(Io& io) {
+    const std::size_t n = state.size();
+    io.doubles("state.x", doubles_of(state.x), Dim * n);
+    io.doubles("state.v", doubles_of(state.v), Dim * n);
+    io.doubles("state.x0", doubles_of(state.x0), Dim * n);
+    io.doubles("state.m", state.m.data(), n);
+    io.doubles("state.rho", state.rho.data(), n);
+    io.doubles("state.e", state.e.data(), n);
+    io.doubles("state.h", state.h.data(), n);
+    io.doubles("state.p", state.p.data(), n);
+    io.doubles("state.cs", state.cs.data(), n);
+    io.integers("state.body", state.body);
+    io.integers("state.material", state.material);
+    io.integers("state.id", state.id);
+    io.integers("state.removal", state.removal);
+    if (state.has_stress()) {
+      io.doubles("state.S", doubles_of(state.S), 9 * n);
+      io.doubles("state.L", doubles_of(state.L), 9 * n);
+    }
+    for (auto& [name, f] : state.internal) io.doubles("state.internal." + name, f.data(), n);
+    io.integer("state.pending_removals", state.pending_removals);
+
+    io.number("run.t", t);
+    io.integer("run.steps", steps);
+    io.number("run.dt_min", dt_min);
+    io.number("run.dt_max", dt_max);
+    io.integer("run.dt_min_particle", dt_min_particle);
+    io.text("run.dt_min_reason", dt_min_reason);
+    io.integer("run.removed_count", removed_count);
+    io.number("run.removed_mass", removed_mass);
+    io.number("run.removed_energy", removed_energy);
+    io.doubles("run.removed_momentum", removed_momentum.data(), Dim);
+    io.number("run.E0", E0_);
+    io.number("run.K0", K0_);
+    io.number("run.time_to_rest", time_to_rest_);
+    io.number("run.next_snapshot", next_snapshot_);
+    io.number("run.next_series", next_series_);
+    io.number("run.next_checkpoint", next_checkpoint_);
+    io.number("run.last_snapshot_t", last_snapshot_t_);
+  }
+
   // Everything the next step reads: the particle state (p, cs and L included: the next time-step
   // vote reads cs), the run's counters and accumulators, the output cadence, and what the
   // integrator, the packages and the measurements keep.
@@ -502,52 +554,12 @@ struct Simulation {
     c.put_text("meta.scene", scene_text);
     c.put_integer("meta.dimension", Dim);
     c.put_integer("meta.threads", omp_get_max_threads());
-    const std::size_t n = state.size();
-    c.put_integer("state.n", static_cast<std::int64_t>(n));
+    c.put_integer("state.n", static_cast<std::int64_t>(state.size()));
     c.put_integer("state.has_stress", state.has_stress() ? 1 : 0);
-    c.put_view("state.x", doubles_of(state.x), Dim * n);
-    c.put_view("state.v", doubles_of(state.v), Dim * n);
-    c.put_view("state.x0", doubles_of(state.x0), Dim * n);
-    c.put_view("state.m", state.m.data(), n);
-    c.put_view("state.rho", state.rho.data(), n);
-    c.put_view("state.e", state.e.data(), n);
-    c.put_view("state.h", state.h.data(), n);
-    c.put_view("state.p", state.p.data(), n);
-    c.put_view("state.cs", state.cs.data(), n);
-    c.put_integers("state.body", state.body);
-    c.put_integers("state.material", state.material);
-    c.put_integers("state.id", state.id);
-    if (state.has_stress()) {
-      c.put_view("state.S", doubles_of(state.S), 9 * n);
-      c.put_view("state.L", doubles_of(state.L), 9 * n);
-    }
-    std::string names;
-    for (const auto& [name, f] : state.internal) {
-      names += name + "\n";
-      c.put_view("state.internal." + name, f.data(), f.size());
-    }
-    c.put_text("state.internal_names", names);
+    c.put_text("state.internal_names", internal_names());
     c.put_integer("state.has_removal", state.removal.empty() ? 0 : 1);
-    c.put_integers("state.removal", state.removal);
-    c.put_integer("state.pending_removals", static_cast<std::int64_t>(state.pending_removals));
-
-    c.put("run.t", t);
-    c.put_integer("run.steps", steps);
-    c.put("run.dt_min", dt_min);
-    c.put("run.dt_max", dt_max);
-    c.put_integer("run.dt_min_particle", dt_min_particle);
-    c.put_text("run.dt_min_reason", dt_min_reason);
-    c.put_integer("run.removed_count", static_cast<std::int64_t>(removed_count));
-    c.put("run.removed_mass", removed_mass);
-    c.put("run.removed_energy", removed_energy);
-    c.put("run.removed_momentum", removed_momentum.data(), Dim);
-    c.put("run.E0", E0_);
-    c.put("run.K0", K0_);
-    c.put("run.time_to_rest", time_to_rest_);
-    c.put("run.next_snapshot", next_snapshot_);
-    c.put("run.next_series", next_series_);
-    c.put("run.next_checkpoint", next_checkpoint_);
-    c.put("run.last_snapshot_t", last_snapshot_t_);
+    CheckpointSave save{c};
+    checkpoint_entries(save);
     c.put("run.wall_s", wall);
     c.put_integer("run.series_bytes", static_cast<std::int64_t>(fs::file_size(series_tmp)));
     c.put_text("run.snapshots", snapshots.serialise());
@@ -572,53 +584,11 @@ struct Simulation {
     if ((c.integer("state.has_stress") != 0) != state.has_stress() ||
         (c.integer("state.has_removal") != 0) != !state.removal.empty())
       throw CheckpointError("the checkpoint's particle fields do not match the scene's");
-    std::string names;
-    for (const auto& [name, f] : state.internal) names += name + "\n";
-    if (names != c.text("state.internal_names"))
+    if (internal_names() != c.text("state.internal_names"))
       throw CheckpointError("the checkpoint's material history fields do not match the scene's");
     state.resize(n, state.has_stress());
-    c.get("state.x", doubles_of(state.x), Dim * n);
-    c.get("state.v", doubles_of(state.v), Dim * n);
-    c.get("state.x0", doubles_of(state.x0), Dim * n);
-    c.get("state.m", state.m.data(), n);
-    c.get("state.rho", state.rho.data(), n);
-    c.get("state.e", state.e.data(), n);
-    c.get("state.h", state.h.data(), n);
-    c.get("state.p", state.p.data(), n);
-    c.get("state.cs", state.cs.data(), n);
-    auto ints = [&](const std::string& name, auto& v) {
-      const auto& d = c.integers(name);
-      if (d.size() != v.size()) throw CheckpointError("checkpoint entry '" + name + "' has a bad length");
-      for (std::size_t i = 0; i < v.size(); ++i) v[i] = static_cast<std::remove_reference_t<decltype(v[0])>>(d[i]);
-    };
-    ints("state.body", state.body);
-    ints("state.material", state.material);
-    ints("state.id", state.id);
-    ints("state.removal", state.removal);
-    if (state.has_stress()) {
-      c.get("state.S", doubles_of(state.S), 9 * n);
-      c.get("state.L", doubles_of(state.L), 9 * n);
-    }
-    for (auto& [name, f] : state.internal) c.get("state.internal." + name, f.data(), n);
-    state.pending_removals = static_cast<std::size_t>(c.integer("state.pending_removals"));
-
-    t = c.number("run.t");
-    steps = c.integer("run.steps");
-    dt_min = c.number("run.dt_min");
-    dt_max = c.number("run.dt_max");
-    dt_min_particle = c.integer("run.dt_min_particle");
-    dt_min_reason = c.text("run.dt_min_reason");
-    removed_count = static_cast<std::size_t>(c.integer("run.removed_count"));
-    removed_mass = c.number("run.removed_mass");
-    removed_energy = c.number("run.removed_energy");
-    c.get("run.removed_momentum", removed_momentum.data(), Dim);
-    E0_ = c.number("run.E0");
-    K0_ = c.number("run.K0");
-    time_to_rest_ = c.number("run.time_to_rest");
-    next_snapshot_ = c.number("run.next_snapshot");
-    next_series_ = c.number("run.next_series");
-    next_checkpoint_ = c.number("run.next_checkpoint");
-    last_snapshot_t_ = c.number("run.last_snapshot_t");
+    CheckpointLoad load{c};
+    checkpoint_entries(load);
     wall_before_ = c.number("run.wall_s");
     integrator->restore(c);
     for (std::size_t k = 0; k < packages.size(); ++k) {

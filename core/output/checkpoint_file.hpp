@@ -70,4 +70,35 @@ class CheckpointData {
   std::map<std::string, Entry> entries_;
 };
 
+// One entry list, two directions: code that names its entries once, as
+// `template <class Io> void entries(Io& io)` calling io.number / integer / text / doubles /
+// integers, saves them with CheckpointSave and restores them with CheckpointLoad.
+struct CheckpointSave {
+  CheckpointData& c;
+  void number(const std::string& name, double v) { c.put(name, v); }
+  template <class I>
+  void integer(const std::string& name, I v) { c.put_integer(name, static_cast<std::int64_t>(v)); }
+  void text(const std::string& name, const std::string& v) { c.put_text(name, v); }
+  // Not copied: the n doubles at data stay alive and unchanged until c.write() (put_view).
+  void doubles(const std::string& name, const double* data, std::size_t n) { c.put_view(name, data, n); }
+  template <class I>
+  void integers(const std::string& name, const std::vector<I>& v) { c.put_integers(name, v); }
+};
+
+struct CheckpointLoad {
+  const CheckpointData& c;
+  void number(const std::string& name, double& v) { v = c.number(name); }
+  template <class I>
+  void integer(const std::string& name, I& v) { v = static_cast<I>(c.integer(name)); }
+  void text(const std::string& name, std::string& v) { v = c.text(name); }
+  void doubles(const std::string& name, double* data, std::size_t n) { c.get(name, data, n); }
+  // Into v as sized by the caller; an entry of another length is refused.
+  template <class I>
+  void integers(const std::string& name, std::vector<I>& v) {
+    const auto& d = c.integers(name);
+    if (d.size() != v.size()) throw CheckpointError("checkpoint entry '" + name + "' has a bad length");
+    for (std::size_t k = 0; k < v.size(); ++k) v[k] = static_cast<I>(d[k]);
+  }
+};
+
 }  // namespace msph

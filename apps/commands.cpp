@@ -250,12 +250,9 @@ int check_command(const std::string& file, const std::vector<std::string>& overr
       const TimeStepVote v = sim.vote();
       const std::size_t n = sim.state.size();
       // pairs seen by the real particles (ghost rows excluded)
-      const NeighbourList& list = sim.neighbours->list();
-      const std::size_t pairs = n ? list.pairs(n) : 0;
+      const std::size_t pairs = n ? sim.neighbours->list().pairs(n) : 0;
       const int copies = 1 + sim.integrator->evaluations_per_step();  // state + rates per stage
-      // the lists as stored: with a neighbour skin, every candidate
-      const double bytes = double(state_bytes(sim.state)) * copies + double(list.index.size() + list.length.size()) * sizeof(Index) +
-                           double(list.offset.size()) * sizeof(std::size_t);
+      const double bytes = double(state_bytes(sim.state)) * copies + double(sim.neighbours->list_bytes());
       std::cout << fmt::format("scene {} is valid\n", file);
       std::cout << fmt::format("  geometry {}, method {}, kernel {}, integrator {}\n", run->geometry, run->method,
                                run->kernel, run->integrator);

@@ -86,6 +86,14 @@ class NeighbourSearch final : public Package<Dim> {
   const NeighbourList& contact_list() const { return contact_; }
 
   const NeighbourList& list() const { return separate_bodies_ ? same_ : list_; }
+  // Bytes the lists hold as stored: every candidate with a skin, the row lengths, and the
+  // per-body and contact lists when bodies are separated.
+  std::size_t list_bytes() const {
+    std::size_t bytes = 0;
+    for (const NeighbourList* l : {&list_, &same_, &contact_})
+      bytes += (l->index.size() + l->length.size()) * sizeof(Index) + l->offset.size() * sizeof(std::size_t);
+    return bytes;
+  }
   const Domain<Dim>& domain() const { return domain_; }
   double kappa() const { return kappa_; }
   const std::vector<MirrorPlane>& planes() const { return planes_; }

@@ -5,7 +5,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -169,7 +171,7 @@ int run_command(const std::string& file, const RunOptions& opt) {
       // run is bit-identical to an uninterrupted one either way.
       install_stop_handlers();
       try {
-        sim.run(out, restart ? &checkpoint : nullptr, reschedule);
+        sim.run(out, restart ? std::optional<CheckpointData>(std::move(checkpoint)) : std::nullopt, reschedule);
       } catch (const OutputError& e) {  // e.g. the disk filled during the run (no summary.json)
         throw OutputFolderError(fmt::format("--out '{}': {}; the run stopped", out, e.what()));
       }

@@ -27,6 +27,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -186,8 +187,11 @@ struct Simulation {
 
   // Runs to the end time (or max_steps) writing into out_dir, from t = 0 or, with `restart`, from
   // a checkpoint that check_checkpoint() accepted; `reschedule` names the output intervals that
-  // differ from the checkpoint's run.
-  void run(const std::string& out_dir, const CheckpointData* restart = nullptr, OutputReschedule reschedule = {}) {
+  // differ from the checkpoint's run. The checkpoint is taken over and freed once the state is
+  // restored: kept for the whole run, as before, it added its own size (about 330 B per particle
+  // in 2D) to a restarted run's peak memory.
+  void run(const std::string& out_dir, std::optional<CheckpointData> restart = std::nullopt,
+           OutputReschedule reschedule = {}) {
     namespace fs = std::filesystem;
     fs::create_directories(out_dir);
     out_dir_ = out_dir;
@@ -245,6 +249,7 @@ struct Simulation {
         apply_reschedule(reschedule);
         // series.csv: the rows up to the checkpoint are kept, later rows of the stopped run dropped
         const auto bytes = static_cast<std::uintmax_t>(restart->integer("run.series_bytes"));
+        restart.reset();
         if (!fs::exists(series_tmp) && fs::exists(series_path)) fs::rename(series_path, series_tmp);  // a completed run
         if (!fs::exists(series_tmp) || fs::file_size(series_tmp) < bytes)  // checked by check_checkpoint too
           throw CheckpointError(fmt::format("{} is missing or shorter than when the checkpoint was written", series_tmp));

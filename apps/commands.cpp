@@ -136,13 +136,13 @@ int run_command(const std::string& file, const RunOptions& opt) {
         throw SceneError(fmt::format("--restart {} continues the run in that folder; --out {} names another", opt.restart_dir, opt.out_dir));
       const std::string out = restart ? opt.restart_dir
                               : opt.out_dir.empty() ? (fs::path("out") / fs::path(file).stem()).string() : opt.out_dir;
-      CheckpointData checkpoint;
+      std::optional<CheckpointData> checkpoint;  // taken over by Simulation::run, which frees it once restored
       OutputReschedule reschedule;
       if (restart) {  // refused (exit 2) before anything in the folder changes
         const std::string path = (fs::path(out) / "checkpoint.h5").string();
         checkpoint = CheckpointData::read(path);
-        run->sim.check_checkpoint(checkpoint, path);
-        const RestartChanges later = restart_changes(scene, checkpoint, path, run->sim.scene_hash, run->sim.control.end_time);
+        run->sim.check_checkpoint(*checkpoint, path);
+        const RestartChanges later = restart_changes(scene, *checkpoint, path, run->sim.scene_hash, run->sim.control.end_time);
         if (!later.keys.empty()) {
           const std::string list = joined(later.keys);
           std::cerr << "msph: restart: the checkpoint's scene lacks keys added since, taken at their defaults: " << list << "\n";
@@ -171,7 +171,7 @@ int run_command(const std::string& file, const RunOptions& opt) {
       // run is bit-identical to an uninterrupted one either way.
       install_stop_handlers();
       try {
-        sim.run(out, restart ? std::optional<CheckpointData>(std::move(checkpoint)) : std::nullopt, reschedule);
+        sim.run(out, std::move(checkpoint), reschedule);
       } catch (const OutputError& e) {  // e.g. the disk filled during the run (no summary.json)
         throw OutputFolderError(fmt::format("--out '{}': {}; the run stopped", out, e.what()));
       }

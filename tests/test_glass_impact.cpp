@@ -24,9 +24,11 @@
 #define BOOST_TEST_MODULE glass_impact
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <regex>
+#include <tuple>
 
 #include "core/output/json_writer.hpp"
 #include "test_support.hpp"
@@ -148,41 +150,54 @@ std::vector<double> json_array(const std::string& json, const std::string& key) 
 }  // namespace
 
 // The back-arrival measure on constructed probe histories: at the top probe a single Gaussian
-// pulse peaking at t_a; at the back probe a first Gaussian hump peaking at t_b, then a dip to
-// 0.64 of it and a larger second hump (the shape seen at distribution 1 with MSPH and in the
-// graded run). The first hump times the wave: speed (z_top - z_back) / (t_b - t_a) to the
-// parabola's accuracy, and the arrival time the 2 mm plate over that speed.
+// pulse peaking at t_a; at the back probe a first Gaussian hump peaking at t_b, then a dip and a
+// larger second hump. Two dips: to 0.64 of the first hump (the shape seen at distribution 1 with
+// MSPH and in the graded run; a half rule takes the second hump) and to 0.835 (distribution 3:
+// 0.837; a quarter rule takes the second hump). The first hump times the wave: speed
+// (z_top - z_back) / (t_b - t_a) to the parabola's accuracy, and the arrival time the 2 mm plate
+// over that speed.
 BOOST_AUTO_TEST_CASE(back_arrival_of_constructed_pulses) {
   const double z_top = -1.0e-5, z_back = -1.86e-3, t_a = 5.0e-9, t_b = 0.31e-6;
-  ParticleState<2> s;
-  s.resize(2, false);
-  for (std::size_t i = 0; i < 2; ++i) {
-    s.id[i] = i;
-    s.x0[i] = s.x[i] = Vec<2>(1.0e-5, i == 0 ? z_top : z_back);
-  }
-  BackArrivalMeasurement<2> m(ProbeAverage<2>(s, s.x0[0], "pressure", 0.0, 1.0), ProbeAverage<2>(s, s.x0[1], "pressure", 0.0, 1.0),
-                              -2.0e-3, 6.0e3);
   auto hump = [](double t, double t0, double w, double a) { return a * std::exp(-0.5 * (t - t0) * (t - t0) / (w * w)); };
+  // first hump 0.1 GPa at t_b; the second, 0.15 GPa, a sin^2 pulse of 100 ns from t_b + delay
+  // (zero before, so the first peak is exactly at t_b)
+  auto back = [&](double t, double delay) {
+    const double t2 = t - (t_b + delay), sn = std::sin(std::numbers::pi * t2 / 100.0e-9);
+    return hump(t, t_b, 30.0e-9, 0.1e9) + (t2 >= 0.0 && t2 <= 100.0e-9 ? 0.15e9 * sn * sn : 0.0);
+  };
   const double dt = 1.0e-10;  // 0.1 ns samples
-  for (int k = 0; k <= 6000; ++k) {
-    const double t = k * dt;
-    s.p[0] = hump(t, t_a, 2.0e-9, 40.0e9);
-    // first hump 0.1 GPa at t_b; the second, 0.15 GPa, a sin^2 pulse of 100 ns from t_b + 25 ns
-    // (zero before, so the first peak is exactly at t_b), leaves a dip to 0.64 of the first peak
-    const double t2 = t - (t_b + 25.0e-9), sn = std::sin(std::numbers::pi * t2 / 100.0e-9);
-    s.p[1] = hump(t, t_b, 30.0e-9, 0.1e9) + (t2 >= 0.0 && t2 <= 100.0e-9 ? 0.15e9 * sn * sn : 0.0);
-    m.sample(s, t);
+  for (const auto& [delay, dip_low, dip_high] : {std::tuple{25.0e-9, 0.60, 0.68}, std::tuple{15.0e-9, 0.80, 0.85}}) {
+    BOOST_TEST_CONTEXT("second hump " << delay * 1e9 << " ns after the first") {
+      ParticleState<2> s;
+      s.resize(2, false);
+      for (std::size_t i = 0; i < 2; ++i) {
+        s.id[i] = i;
+        s.x0[i] = s.x[i] = Vec<2>(1.0e-5, i == 0 ? z_top : z_back);
+      }
+      BackArrivalMeasurement<2> m(ProbeAverage<2>(s, s.x0[0], "pressure", 0.0, 1.0),
+                                  ProbeAverage<2>(s, s.x0[1], "pressure", 0.0, 1.0), -2.0e-3, 6.0e3);
+      double dip = 1.0;  // the history's own dip between the humps, relative to the first
+      for (int k = 0; k <= 6000; ++k) {
+        const double t = k * dt;
+        s.p[0] = hump(t, t_a, 2.0e-9, 40.0e9);
+        s.p[1] = back(t, delay);
+        if (t > t_b && t < t_b + delay + 50.0e-9) dip = std::min(dip, s.p[1] / back(t_b, delay));
+        m.sample(s, t);
+      }
+      BOOST_TEST(dip > dip_low);  // the constructed shape is the one described above
+      BOOST_TEST(dip < dip_high);
+      JsonObject j;
+      m.report(j);
+      const std::string json = j.str();
+      BOOST_TEST_MESSAGE(json);
+      const double c = (z_top - z_back) / (t_b - t_a);
+      BOOST_TEST(std::abs(test::json_number(json, "back_arrival_back_probe_time_us") * 1e-6 - t_b) < 0.5e-9);
+      BOOST_TEST(std::abs(test::json_number(json, "back_arrival_top_time_us") * 1e-6 - t_a) < 0.1e-9);
+      BOOST_TEST(std::abs(test::json_number(json, "back_arrival_wave_speed_m_s") / c - 1.0) < 2e-3);
+      BOOST_TEST(std::abs(test::json_number(json, "back_arrival_time_us") * 1e-6 / ((z_top + 2.0e-3) / c) - 1.0) < 2e-3);
+      BOOST_TEST(test::json_number(json, "back_arrival_back_peak_GPa") < 0.11);  // the first hump's peak
+    }
   }
-  JsonObject j;
-  m.report(j);
-  const std::string json = j.str();
-  BOOST_TEST_MESSAGE(json);
-  const double c = (z_top - z_back) / (t_b - t_a);
-  BOOST_TEST(std::abs(test::json_number(json, "back_arrival_back_probe_time_us") * 1e-6 - t_b) < 0.5e-9);
-  BOOST_TEST(std::abs(test::json_number(json, "back_arrival_top_time_us") * 1e-6 - t_a) < 0.1e-9);
-  BOOST_TEST(std::abs(test::json_number(json, "back_arrival_wave_speed_m_s") / c - 1.0) < 2e-3);
-  BOOST_TEST(std::abs(test::json_number(json, "back_arrival_time_us") * 1e-6 / ((z_top + 2.0e-3) / c) - 1.0) < 2e-3);
-  BOOST_TEST(test::json_number(json, "back_arrival_back_peak_GPa") < 0.11);  // the first hump's peak
 }
 
 BOOST_AUTO_TEST_CASE(spall_zone_measures_of_constructed_layers) {

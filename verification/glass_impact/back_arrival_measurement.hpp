@@ -4,7 +4,7 @@
 // Two Lagrangian probes on the axis, one at the impact point (top surface) and one a few
 // smoothing lengths inside the back surface (at the free surface itself the pressure stays
 // near zero: the reflected tension cancels it). The first pressure pulse at each probe is the
-// samples up to where the pressure first falls a quarter below its running maximum
+// samples up to where the pressure first falls 10 % below its running maximum
 // (first_pulse_drop); its peak time (a parabola through the largest sample and its two
 // neighbours) times the wave:
 //   back_arrival_wave_speed_m_s   c = (z_top - z_probe) / (t_peak,probe - t_peak,top),
@@ -24,6 +24,12 @@
 // 35-38 % below the first peak (distribution 1 with MSPH-1 and MSPH-2, the graded run); a drop of
 // 20-30 % picks the first hump in all of them and in the classic runs (where it picks what the
 // half rule picked).
+// Why 10 % (session 18; a quarter before): at distribution 3 the dip after the first hump is only
+// 16 % (0.117 of 0.140 GPa), so a quarter took its second hump (0.378 us, 4.93 km/s). Drops of
+// 5, 10 and 15 % pick the same two peaks as the quarter did in every other history kept (quick
+// classic, MSPH-1, MSPH-2; distribution 1 classic, MSPH-1, MSPH-2; distribution 2; graded) and
+// the first hump at distribution 3; 10 % is the middle of that range. The rising flanks of these
+// pulses are monotone, so a smaller drop does not stop on the way up.
 // The history is kept (one pair of doubles per step), evaluated in report() and written to
 // back_arrival.csv (t, pressure at the two probes).
 #include <algorithm>
@@ -118,7 +124,7 @@ class BackArrivalMeasurement final : public Measurement<Dim> {
     return out;
   }
 
-  static constexpr double first_pulse_drop = 0.25;  // see the header
+  static constexpr double first_pulse_drop = 0.10;  // see the header
   ProbeAverage<Dim> top_, back_;
   double back_surface_, theory_;
   std::vector<double> t_, p_top_, p_back_;

@@ -97,7 +97,7 @@ class BackArrivalMeasurement final : public Measurement<Dim> {
   Pulse first_pulse(const std::vector<double>& p) const {
     Pulse out;
     std::size_t k = 0, kmax = 0;
-    for (; k < p.size(); ++k) {  // the running maximum until p drops below half of it
+    for (; k < p.size(); ++k) {  // the running maximum until p falls first_pulse_drop below it
       if (p[k] > out.peak) {
         out.peak = p[k];
         kmax = k;

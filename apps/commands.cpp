@@ -185,14 +185,14 @@ int run_command(const std::string& file, const RunOptions& opt) {
   });
 }
 
-int measure_command(const std::string& run_dir, const std::string& out_file) {
+int measure_command(const std::string& run_dir, const std::string& out_file, const std::vector<std::string>& overrides) {
   return guarded([&] {
     namespace fs = std::filesystem;
     const fs::path scene_file = fs::path(run_dir) / "scene.toml";
     std::error_code ec;
     if (!fs::is_regular_file(scene_file, ec))
       throw OutputFolderError(fmt::format("{}: no scene.toml there; expected the output folder of an msph run", run_dir));
-    Scene scene = load(scene_file.string(), {});
+    Scene scene = load(scene_file.string(), overrides);  // --set: the measurements' own keys
     return with_dimension(scene, [&]<int Dim>() {
       auto run = build_run<Dim>(scene);
       auto& sim = run->sim;

@@ -25,7 +25,7 @@ int run_command(const std::string& scene_file, const RunOptions& opt);
 // probe's history (Measurement::needs_every_step) are skipped; times a state measurement records
 // (the spall zone's first-spall times) are those of the first snapshot that shows the event. The
 // figures of the final snapshot equal the run's own summary.json (test_glass_impact).
-int measure_command(const std::string& run_dir, const std::string& out_file);
+int measure_command(const std::string& run_dir, const std::string& out_file, const std::vector<std::string>& overrides);
 int check_command(const std::string& scene_file, const std::vector<std::string>& overrides);
 int kernels_command(bool swegle = false);
 // Writes the scene-key reference (Markdown) to out_file ("-" or empty: stdout).

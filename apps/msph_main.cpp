@@ -62,6 +62,10 @@ int main(int argc, char** argv) {
   auto* measure = app.add_subcommand("measure", "evaluate a run's measurements again at each of its snapshots");
   measure->add_option("run", measure_run, "output folder of an msph run")->required();
   measure->add_option("--out", measure_out, "write here instead of RUN/snapshot_measures.json");
+  std::vector<std::string> measure_sets;
+  measure->add_option("--set", measure_sets,
+                      "override a key of RUN/scene.toml, e.g. measurements.0.surface_rows=2 (repeatable; "
+                      "the state is read from the snapshots, so only the measurements' keys change what is measured)");
 
   auto* kernels = app.add_subcommand("kernels", "print the kernel table");
   bool swegle = false;
@@ -115,7 +119,7 @@ int main(int argc, char** argv) {
   }
   if (*run) return msph::run_command(run_scene, ro);
   if (*check) return msph::check_command(check_scene, check_sets);
-  if (*measure) return msph::measure_command(measure_run, measure_out);
+  if (*measure) return msph::measure_command(measure_run, measure_out, measure_sets);
   if (*kernels) return msph::kernels_command(swegle);
   if (*verify) return msph::verify_command(vo);
   if (*reference) return msph::scene_reference_command(reference_out);

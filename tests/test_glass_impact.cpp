@@ -20,7 +20,8 @@
 // the state to the digit, the first-spall times within one snapshot interval after the run's.
 // The spall-zone measures (verification/glass_impact/spall_zone_measurement.hpp) on a constructed
 // pair of surface layers whose spalled and D = 1 particles are placed by hand: every diameter,
-// run radius, line count and line time follows from the definitions in that header.
+// run radius, line count and line time follows from the definitions in that header; and on three
+// constructed rows under the back face, with surface layers one and two rows deep.
 #define BOOST_TEST_MODULE glass_impact
 #include <boost/test/unit_test.hpp>
 
@@ -94,6 +95,19 @@ BOOST_AUTO_TEST_CASE(quick_scene) {
   BOOST_TEST(json_value_text(last, "hole_diameter_mm") == json_value_text(json, "hole_diameter_mm"));
   BOOST_TEST(last.find("back_arrival") == std::string::npos);
   BOOST_TEST(last.find("incident_pressure") == std::string::npos);
+
+  // measure --set: the same snapshots with two-row surface layers. Each layer then holds the
+  // one-row layer and more, so no diameter or spalled radius can be smaller; the output names the
+  // rows it used (the override reached the measurement) and the run's own file is untouched.
+  const auto rows2 = dir / "rows2.json";
+  BOOST_REQUIRE_MESSAGE(test::run_msph("measure " + dir.string() + " --set measurements.0.surface_rows=2 --out " + rows2.string(), &err) == 0, err);
+  const std::string all2 = test::read_text(rows2);
+  const std::string last2 = all2.substr(all2.rfind("\n{"));
+  BOOST_TEST(json_value_text(last, "surface_rows") == "1");
+  BOOST_TEST(json_value_text(last2, "surface_rows") == "2");
+  BOOST_TEST(test::read_text(dir / "snapshot_measures.json") == all);
+  for (const char* k : {"front_spall_diameter_mm", "back_spall_diameter_mm", "front_failed_diameter_mm", "back_failed_diameter_mm"})
+    BOOST_TEST(test::json_number(last2, k) >= test::json_number(last, k), k);
 }
 
 BOOST_AUTO_TEST_CASE(wave_arrival_at_distribution_1_spacing) {
@@ -265,4 +279,42 @@ BOOST_AUTO_TEST_CASE(spall_zone_measures_of_constructed_layers) {
   BOOST_TEST(std::abs(fd[2] - r0(153) * mm) < tol);
   // the back layer is unbroken in current r: not perforated
   BOOST_TEST(json.find("\"perforated\": false") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(spall_zone_surface_rows) {
+  // The back of a plate in three rows, z0 = -H + (m + 1/2) dx for m = 0 (the face row), 1, 2;
+  // particle k of a row at r0 = (k + 1/2) dx. The face row is spalled at k 0-30; a radial line
+  // stops one row short of the face (row 1 spalled at k 100-102) and another two rows short (row 2,
+  // k 200). One row counts the face row alone; two rows take in the first line, not the second.
+  const double dx = 2.0e-5, H = 2.0e-3;
+  const int n = 250;
+  ParticleState<2> s;
+  s.internal["failed"];
+  s.internal["damage"];
+  s.resize(3 * n, false);
+  auto r0 = [&](int k) { return (k + 0.5) * dx; };
+  for (int m = 0; m < 3; ++m)
+    for (int k = 0; k < n; ++k) {
+      const std::size_t i = m * n + k;
+      s.id[i] = i;
+      s.x0[i] = s.x[i] = Vec<2>(r0(k), -H + (m + 0.5) * dx);
+    }
+  auto spall = [&](int m, int k0, int k1) { for (int k = k0; k <= k1; ++k) s.internal["failed"][m * n + k] = 1.0; };
+  spall(0, 0, 30);
+  spall(1, 100, 102);
+  spall(2, 200, 200);
+  const double mm = 1e3, tol = 1e-9;
+  for (const int rows : {1, 2}) {
+    SpallZoneMeasurement<2> zone(0, H, dx, 5.0e-3, rows);
+    zone.sample(s, 1.0e-6);
+    JsonObject j;
+    zone.report(j);
+    const std::string json = j.str();
+    BOOST_TEST_MESSAGE(rows << " row(s): " << json);
+    const int outer = rows == 1 ? 30 : 102;
+    BOOST_TEST(std::abs(test::json_number(json, "back_spall_diameter_mm") - 2 * r0(outer) * mm) < tol);
+    BOOST_TEST(std::abs(test::json_number(json, "back_spalled_radius_mm") - r0(30) * mm) < tol);
+    BOOST_TEST(test::json_number(json, "back_spall_lines") == (rows == 1 ? 0.0 : 1.0));
+    BOOST_TEST(test::json_number(json, "front_spall_diameter_mm") == 0.0);  // no row within 2 dx of z = 0
+  }
 }

@@ -34,7 +34,8 @@ std::unique_ptr<Measurement<Dim>> make_measurement(const SceneNode& t, const Mea
     const std::uint16_t body = ctx.body_index.at(t.choice("body", bodies));
     return std::make_unique<SpallZoneMeasurement<Dim>>(body, t.number("thickness", Range::positive()),
                                                        t.number("spacing", Range::positive()),
-                                                       t.number("window_radius", 5.0e-3, Range::positive()));
+                                                       t.number("window_radius", 5.0e-3, Range::positive()),
+                                                       static_cast<int>(t.integer("surface_rows", 1, 1, 10)));
   }
   if (type == "taylor_bar")
     return std::make_unique<TaylorBarMeasurement<Dim>>(t.number("wall"), t.number("length", Range::positive()),

@@ -20,6 +20,12 @@
 //                            such a gap too (a crater past the mid-plane is not a hole); otherwise
 //                            D_c is null. Debris carried into the tunnel lies inside the gap.
 //   front/back_spall_initiation_us  the first time a particle of the layer spalled.
+// A surface layer is `surface_rows` rows deep (z0 within surface_rows spacings of the face;
+// default 1, the face row alone). At a free face sigma_zz = 0, so the face row meets the
+// hydrostatic spall criterion later than the row beneath it, and a radial line can stop one row
+// (12.5-20 um) short of the face: the front/back readings then depend on that one row
+// (verification/glass_impact/README.md, "The face row"). surface_rows = 2 measures the same
+// quantities with the row beneath the face counted as on the surface.
 //   front/back_failed_diameter_mm   the same as D_fs / D_bs with "spalled" widened to "spalled
 //                            or fully damaged" (JH-2 damage D = 1), from the final state: the
 //                            paper's figures show three classes, elastic, plastic and
@@ -64,8 +70,8 @@ namespace msph {
 template <int Dim>
 class SpallZoneMeasurement final : public Measurement<Dim> {
  public:
-  SpallZoneMeasurement(std::uint16_t body, double thickness, double spacing, double window_radius)
-      : body_(body), H_(thickness), dx_(spacing), window_(window_radius) {}
+  SpallZoneMeasurement(std::uint16_t body, double thickness, double spacing, double window_radius, int surface_rows = 1)
+      : body_(body), H_(thickness), dx_(spacing), window_(window_radius), layer_(surface_rows * spacing) {}
   std::string name() const override { return "spall_zone"; }
   void sample(const ParticleState<Dim>& s, double t) override {
     last_ = &s;
@@ -142,6 +148,7 @@ class SpallZoneMeasurement final : public Measurement<Dim> {
     j.set("back_spall_diameter_mm", 2.0 * back_r * 1e3);
     j.set("front_failed_diameter_mm", 2.0 * front_rd * 1e3);
     j.set("back_failed_diameter_mm", 2.0 * back_rd * 1e3);
+    j.set("surface_rows", static_cast<int>(std::lround(layer_ / dx_)));
     j.set("perforated", hole > 0.0);
     j.set("hole_diameter_mm", hole > 0.0 ? 2.0 * hole * 1e3 : std::nan(""));
     j.set("front_spall_initiation_us", front_t_ * 1e6);
@@ -237,10 +244,10 @@ class SpallZoneMeasurement final : public Measurement<Dim> {
       if (r[k] - r[k - 1] > 2.0 * dx_) return r[k];
     return r.front() > dx_ ? r.front() : 0.0;  // the whole layer has moved off the axis
   }
-  bool front(const ParticleState<Dim>& s, std::size_t i) const { return s.x0[i][Dim - 1] > -dx_; }
-  bool back(const ParticleState<Dim>& s, std::size_t i) const { return s.x0[i][Dim - 1] < -H_ + dx_; }
+  bool front(const ParticleState<Dim>& s, std::size_t i) const { return s.x0[i][Dim - 1] > -layer_; }
+  bool back(const ParticleState<Dim>& s, std::size_t i) const { return s.x0[i][Dim - 1] < -H_ + layer_; }
   std::uint16_t body_;
-  double H_, dx_, window_;
+  double H_, dx_, window_, layer_;  // layer_: the surface layers' depth, surface_rows spacings
   double front_t_ = -1.0, back_t_ = -1.0;
   std::vector<double> failed_at_;  // by particle id: the time a surface particle spalled (-1 never)
   std::vector<double> history_t_, history_front_, history_back_;

@@ -2,7 +2,9 @@
 """D(t): the glass impact's spall-zone diameters at chosen times, as a markdown table.
 
 Reads RUN/snapshot_measures.json, written by `build/apps/msph measure RUN` (the run's spall-zone
-measure evaluated at each snapshot; a run still going or stopped has one too), and prints, for
+measure evaluated at each snapshot; a run still going or stopped has one too), or RUN itself when
+it is a .json file (`msph measure RUN --out FILE`, e.g. with `--set measurements.0.surface_rows=2`),
+and prints, for
 each time asked for, the snapshot nearest to it:
   D_fs / D_bs, tension spall    front/back_spall_diameter_mm
   D_fs / D_bs, spalled or D = 1 front/back_failed_diameter_mm
@@ -76,7 +78,7 @@ def main():
     blocks = []
     for spec in a.runs:
         name, _, d = spec.rpartition("=")
-        path = Path(d) / "snapshot_measures.json"
+        path = Path(d) if d.endswith(".json") else Path(d) / "snapshot_measures.json"
         if not path.is_file():
             print(f"dt_table.py: {path} not found (run `build/apps/msph measure {d}` first)", file=sys.stderr)
             sys.exit(2)

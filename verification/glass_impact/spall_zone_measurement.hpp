@@ -20,12 +20,6 @@
 //                            such a gap too (a crater past the mid-plane is not a hole); otherwise
 //                            D_c is null. Debris carried into the tunnel lies inside the gap.
 //   front/back_spall_initiation_us  the first time a particle of the layer spalled.
-// A surface layer is `surface_rows` rows deep (z0 within surface_rows spacings of the face;
-// default 1, the face row alone). At a free face sigma_zz = 0, so the face row meets the
-// hydrostatic spall criterion later than the row beneath it, and a radial line can stop one row
-// (12.5-20 um) short of the face: the front/back readings then depend on that one row
-// (verification/glass_impact/README.md, "The face row"). surface_rows = 2 measures the same
-// quantities with the row beneath the face counted as on the surface.
 //   front/back_failed_diameter_mm   the same as D_fs / D_bs with "spalled" widened to "spalled
 //                            or fully damaged" (JH-2 damage D = 1), from the final state: the
 //                            paper's figures show three classes, elastic, plastic and
@@ -52,6 +46,13 @@
 //                            over the samples where it lies between 0 and 90 % of its final value
 //                            (the paper: 1.8 km/s, below the Rayleigh speed);
 //   and spall_front.csv, that radius on both surfaces against time.
+// "Within one spacing of the face" is the default, surface_rows = 1: the face row alone. With
+// surface_rows = n a surface layer is the n rows nearest the face (z0 within n spacings). In the
+// paper's distributions the radial lines often stop one row (12.5-20 um) short of a face, whose
+// row then shows them only as D = 1 or not at all (measured; a likely cause, not tested: sigma_zz
+// = 0 at a free face lowers the face row's hydrostatic tension), so every surface figure depends
+// on that one row; surface_rows = 2 counts the row beneath the face as on the surface
+// (verification/glass_impact/README.md, "The face row").
 // (Session 1 walked outward from the axis and stopped at the first unspalled gap; on the
 // cratered, perforated plate of distribution 1 at 3 us that gave 0.24 / 0.07 / 0 mm.)
 #include <algorithm>
@@ -71,7 +72,7 @@ template <int Dim>
 class SpallZoneMeasurement final : public Measurement<Dim> {
  public:
   SpallZoneMeasurement(std::uint16_t body, double thickness, double spacing, double window_radius, int surface_rows = 1)
-      : body_(body), H_(thickness), dx_(spacing), window_(window_radius), layer_(surface_rows * spacing) {}
+      : body_(body), H_(thickness), dx_(spacing), window_(window_radius), rows_(surface_rows), layer_(surface_rows * spacing) {}
   std::string name() const override { return "spall_zone"; }
   void sample(const ParticleState<Dim>& s, double t) override {
     last_ = &s;
@@ -148,7 +149,7 @@ class SpallZoneMeasurement final : public Measurement<Dim> {
     j.set("back_spall_diameter_mm", 2.0 * back_r * 1e3);
     j.set("front_failed_diameter_mm", 2.0 * front_rd * 1e3);
     j.set("back_failed_diameter_mm", 2.0 * back_rd * 1e3);
-    j.set("surface_rows", static_cast<int>(std::lround(layer_ / dx_)));
+    j.set("surface_rows", rows_);
     j.set("perforated", hole > 0.0);
     j.set("hole_diameter_mm", hole > 0.0 ? 2.0 * hole * 1e3 : std::nan(""));
     j.set("front_spall_initiation_us", front_t_ * 1e6);
@@ -247,7 +248,9 @@ class SpallZoneMeasurement final : public Measurement<Dim> {
   bool front(const ParticleState<Dim>& s, std::size_t i) const { return s.x0[i][Dim - 1] > -layer_; }
   bool back(const ParticleState<Dim>& s, std::size_t i) const { return s.x0[i][Dim - 1] < -H_ + layer_; }
   std::uint16_t body_;
-  double H_, dx_, window_, layer_;  // layer_: the surface layers' depth, surface_rows spacings
+  double H_, dx_, window_;
+  int rows_;      // surface_rows
+  double layer_;  // the surface layers' depth: surface_rows spacings
   double front_t_ = -1.0, back_t_ = -1.0;
   std::vector<double> failed_at_;  // by particle id: the time a surface particle spalled (-1 never)
   std::vector<double> history_t_, history_front_, history_back_;

@@ -214,22 +214,31 @@ BOOST_AUTO_TEST_CASE(back_arrival_of_constructed_pulses) {
   }
 }
 
+namespace {
+// Rows of a plate seen by the spall-zone measure: row m at z0 = row_z[m], its particle k at
+// r0 = (k + 1/2) dx for k = 0..n-1; particle m n + k, with "failed" and "damage" all zero.
+ParticleState<2> constructed_rows(const std::vector<double>& row_z, int n, double dx) {
+  ParticleState<2> s;
+  s.internal["failed"];
+  s.internal["damage"];
+  s.resize(row_z.size() * n, false);
+  for (std::size_t m = 0; m < row_z.size(); ++m)
+    for (int k = 0; k < n; ++k) {
+      const std::size_t i = m * n + k;
+      s.id[i] = i;
+      s.x0[i] = s.x[i] = Vec<2>((k + 0.5) * dx, row_z[m]);
+    }
+  return s;
+}
+}  // namespace
+
 BOOST_AUTO_TEST_CASE(spall_zone_measures_of_constructed_layers) {
   // A plate of thickness H seen through its two surface layers: particle k of a layer at
   // r0 = (k + 1/2) dx, k = 0..249 (to 5 mm), front z0 = -dx/2, back z0 = -H + dx/2.
   const double dx = 2.0e-5, H = 2.0e-3;
   const int n = 250;
-  ParticleState<2> s;
-  s.internal["failed"];
-  s.internal["damage"];
-  s.resize(2 * n, false);
+  ParticleState<2> s = constructed_rows({-0.5 * dx, -H + 0.5 * dx}, n, dx);
   auto r0 = [&](int k) { return (k + 0.5) * dx; };
-  for (int layer = 0; layer < 2; ++layer)
-    for (int k = 0; k < n; ++k) {
-      const std::size_t i = layer * n + k;
-      s.id[i] = i;
-      s.x0[i] = s.x[i] = Vec<2>(r0(k), layer == 0 ? -0.5 * dx : -H + 0.5 * dx);
-    }
   auto spall = [&](int layer, int k0, int k1) { for (int k = k0; k <= k1; ++k) s.internal["failed"][layer * n + k] = 1.0; };
   auto crush = [&](int layer, int k0, int k1) { for (int k = k0; k <= k1; ++k) s.internal["damage"][layer * n + k] = 1.0; };
   SpallZoneMeasurement<2> zone(0, H, dx, 5.0e-3);
@@ -288,17 +297,8 @@ BOOST_AUTO_TEST_CASE(spall_zone_surface_rows) {
   // k 200). One row counts the face row alone; two rows take in the first line, not the second.
   const double dx = 2.0e-5, H = 2.0e-3;
   const int n = 250;
-  ParticleState<2> s;
-  s.internal["failed"];
-  s.internal["damage"];
-  s.resize(3 * n, false);
+  ParticleState<2> s = constructed_rows({-H + 0.5 * dx, -H + 1.5 * dx, -H + 2.5 * dx}, n, dx);
   auto r0 = [&](int k) { return (k + 0.5) * dx; };
-  for (int m = 0; m < 3; ++m)
-    for (int k = 0; k < n; ++k) {
-      const std::size_t i = m * n + k;
-      s.id[i] = i;
-      s.x0[i] = s.x[i] = Vec<2>(r0(k), -H + (m + 0.5) * dx);
-    }
   auto spall = [&](int m, int k0, int k1) { for (int k = k0; k <= k1; ++k) s.internal["failed"][m * n + k] = 1.0; };
   spall(0, 0, 30);
   spall(1, 100, 102);

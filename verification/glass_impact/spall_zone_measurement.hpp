@@ -72,7 +72,7 @@ template <int Dim>
 class SpallZoneMeasurement final : public Measurement<Dim> {
  public:
   SpallZoneMeasurement(std::uint16_t body, double thickness, double spacing, double window_radius, int surface_rows = 1)
-      : body_(body), H_(thickness), dx_(spacing), window_(window_radius), rows_(surface_rows), layer_(surface_rows * spacing) {}
+      : body_(body), H_(thickness), dx_(spacing), window_(window_radius), rows_(surface_rows) {}
   std::string name() const override { return "spall_zone"; }
   void sample(const ParticleState<Dim>& s, double t) override {
     last_ = &s;
@@ -245,12 +245,11 @@ class SpallZoneMeasurement final : public Measurement<Dim> {
       if (r[k] - r[k - 1] > 2.0 * dx_) return r[k];
     return r.front() > dx_ ? r.front() : 0.0;  // the whole layer has moved off the axis
   }
-  bool front(const ParticleState<Dim>& s, std::size_t i) const { return s.x0[i][Dim - 1] > -layer_; }
-  bool back(const ParticleState<Dim>& s, std::size_t i) const { return s.x0[i][Dim - 1] < -H_ + layer_; }
+  bool front(const ParticleState<Dim>& s, std::size_t i) const { return s.x0[i][Dim - 1] > -rows_ * dx_; }
+  bool back(const ParticleState<Dim>& s, std::size_t i) const { return s.x0[i][Dim - 1] < -H_ + rows_ * dx_; }
   std::uint16_t body_;
   double H_, dx_, window_;
-  int rows_;      // surface_rows
-  double layer_;  // the surface layers' depth: surface_rows spacings
+  int rows_;  // surface_rows: a surface layer is rows_ spacings deep
   double front_t_ = -1.0, back_t_ = -1.0;
   std::vector<double> failed_at_;  // by particle id: the time a surface particle spalled (-1 never)
   std::vector<double> history_t_, history_front_, history_back_;

@@ -385,23 +385,24 @@ class TaylorSystem {
       inv(0, 0) = 1.0 / m(0, 0);
       return m(0, 0) == 0.0 ? 0.0 : std::abs(m(0, 0));  // as before: |K~_11| for a 1x1 level
     } else {
-      // Plain loops over the rows of [m | I], each row one array of 2M doubles (Eigen's row-block
-      // expressions were not inlined: measured, 5 % of an MSPH-2 run in their out-of-line calls).
-      // The rows are not moved: row k of the elimination is row idx[k]. Every update is a whole
-      // row, so that each row is stored and loaded in the same 16-byte pieces: the earlier
-      // version's row swaps and operations from the pivot column on stored single entries that
-      // the next whole-row loads could not be forwarded from (perf annotate: a fifth of this
-      // function's samples at one load). Whole rows give the same values: in row k the columns
-      // < k of m are exactly zero at step k, and x - f * 0 = x.
-      constexpr int W = 2 * M;
-      alignas(16) double a[M][W];
+      // Gauss-Jordan in place (each row one array of M doubles, plain loops: Eigen's row-block
+      // expressions were not inlined, measured 5 % of an MSPH-2 run in their out-of-line calls).
+      // The rows are not moved: the k-th pivot row is row idx[k]. Of the augmented rows [m | I]
+      // only M columns can be nonzero at step k (those of m from k on, those of I that belong to
+      // earlier pivot rows), so column k of m, zero from step k on, stores the column of I that
+      // belongs to pivot row idx[k] (the in-place inverse; half the work of updating the rows of
+      // [m | I] whole, which this replaced with the same values bit for bit). At the end column c
+      // holds column idx[c] of the inverse and row idx[r] its row r: inv(r, idx[c]) = a[idx[r]][c].
+      // Every update writes a whole row, so that each row is stored and loaded in the same
+      // 16-byte pieces (single-entry stores that the next whole-row loads could not be forwarded
+      // from cost a fifth of this function's samples before session 12: perf annotate).
+      alignas(16) double a[M][M];
       int idx[M];
       double colsum[M] = {};  // for |m|_1
       for (int r = 0; r < M; ++r) {
         idx[r] = r;
         for (int c = 0; c < M; ++c) {
           a[r][c] = m(r, c);
-          a[r][M + c] = r == c ? 1.0 : 0.0;
           colsum[c] += std::abs(a[r][c]);
         }
       }
@@ -425,22 +426,24 @@ class TaylorSystem {
           return std::abs(piv) == 0.0 ? 0.0 : std::nan("");
         }
         std::swap(idx[p], idx[k]);
+        const int pr = idx[k];
         const double d = 1.0 / piv;
-        alignas(16) double row[W];  // the scaled pivot row, a copy (no aliasing with a)
-        for (int c = 0; c < W; ++c) row[c] = a[idx[k]][c] * d;
+        // the scaled pivot row, a copy (no aliasing with a); its entry k is I's 1 times d
+        alignas(16) double row[M];
+        for (int c = 0; c < M; ++c) row[c] = (c == k ? 1.0 : a[pr][c]) * d;
         for (int r = 0; r < M; ++r) {
-          if (r == idx[k]) continue;
+          if (r == pr) continue;
           const double f = a[r][k];
-          for (int c = 0; c < W; ++c) a[r][c] -= f * row[c];
+          for (int c = 0; c < M; ++c) a[r][c] = (c == k ? 0.0 : a[r][c]) - f * row[c];
         }
-        for (int c = 0; c < W; ++c) a[idx[k]][c] = row[c];
+        for (int c = 0; c < M; ++c) a[pr][c] = row[c];
       }
       double ni = 0.0;  // |m^-1|_1
       for (int c = 0; c < M; ++c) {
         double sum = 0.0;
         for (int r = 0; r < M; ++r) {
-          inv(r, c) = a[idx[r]][M + c];
-          sum += std::abs(inv(r, c));
+          inv(r, idx[c]) = a[idx[r]][c];
+          sum += std::abs(a[idx[r]][c]);
         }
         ni = std::max(ni, sum);
         all += sum;

@@ -140,6 +140,7 @@ std::unique_ptr<Run<Dim>> build_run(Scene& scene, const BuildLimits& limits) {
     std::vector<Vec<Dim>> x;
     Vec<Dim> v;
     double dx, rho0, e0, jitter = 0.0, velocity_jitter = 0.0;
+    std::uint64_t jitter_seed = 0;
     std::uint16_t mat;
     bool has_mode = false;
     CantileverMode mode;
@@ -172,6 +173,10 @@ std::unique_ptr<Run<Dim>> build_run(Scene& scene, const BuildLimits& limits) {
     m.v = to_vec<Dim>(b.vector("velocity", Dim, std::vector<double>(Dim, 0.0)));
     m.rho0 = b.number("initial_density", run->materials[m.mat].rho0, Range::positive());
     m.jitter = b.number("jitter", 0.0, Range::closed(0.0, 0.49));
+    // the seed of the jitter's draws: one lattice perturbation per seed, for ensembles of runs that
+    // differ only in it (the default, 12345 + the body's index, is the fixed seed of before)
+    m.jitter_seed = static_cast<std::uint64_t>(
+        b.integer("jitter_seed", 12345 + static_cast<std::int64_t>(made.size()), 0, 2147483647));
     m.velocity_jitter = b.number("velocity_jitter", 0.0, Range::non_negative());
     m.e0 = b.number("internal_energy", 0.0, Range::non_negative());
     if (auto mode = b.optional_table("bending_mode")) {  // initial velocity of the first cantilever mode
@@ -235,8 +240,8 @@ std::unique_ptr<Run<Dim>> build_run(Scene& scene, const BuildLimits& limits) {
 
   for (std::size_t bi = 0; bi < made.size(); ++bi) {
     Made& m = made[bi];
-    if (m.jitter > 0.0) {  // uniform random displacement of up to jitter * dx per axis, fixed seed
-      std::mt19937_64 rng(12345 + bi);
+    if (m.jitter > 0.0) {  // uniform random displacement of up to jitter * dx per axis
+      std::mt19937_64 rng(m.jitter_seed);
       std::uniform_real_distribution<double> u(-m.jitter * m.dx, m.jitter * m.dx);
       for (auto& x : m.x)
         for (int a = 0; a < Dim; ++a) x[a] += u(rng);

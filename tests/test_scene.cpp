@@ -3,6 +3,9 @@
 #define BOOST_TEST_MODULE scene
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 #include "apps/scene_builder.hpp"
 #include "core/scene.hpp"
 #include "test_support.hpp"
@@ -174,4 +177,43 @@ BOOST_AUTO_TEST_CASE(touching_bodies_allowed_overlapping_refused) {
   const std::string e = error_of("spacing = 1.0e-5", second + "lower = [0.99e-3]");
   BOOST_TEST(contains(e, "bodies.1.shape"));
   BOOST_TEST(contains(e, "overlaps body 'bar'"));
+}
+
+// bodies[].jitter_seed: each seed one lattice perturbation, the same one every time; the default
+// is the fixed seed the jitter had before the key (12345 + the body's index); every point stays
+// within jitter * dx of its lattice site.
+BOOST_AUTO_TEST_CASE(jitter_seed_picks_the_perturbation) {
+  const auto positions = [](const std::vector<std::string>& sets) {
+    Scene s = Scene::from_string(kGood, "jitter.toml");
+    s.set("bodies.0.jitter=0.3");
+    for (const auto& o : sets) s.set(o);
+    return build_run<1>(s)->sim.state.x;
+  };
+  const auto lattice = [] {
+    Scene s = Scene::from_string(kGood, "lattice.toml");
+    return build_run<1>(s)->sim.state.x;
+  }();
+  const auto def = positions({});
+  const auto seed_default = positions({"bodies.0.jitter_seed=12345"});
+  const auto seed_a = positions({"bodies.0.jitter_seed=7"});
+  const auto seed_a_again = positions({"bodies.0.jitter_seed=7"});
+  const auto seed_b = positions({"bodies.0.jitter_seed=8"});
+  BOOST_REQUIRE(def.size() == lattice.size());
+  BOOST_REQUIRE(seed_a.size() == lattice.size());
+  BOOST_REQUIRE(seed_b.size() == lattice.size());
+  std::size_t same_ab = 0;
+  double max_shift = 0.0;
+  for (std::size_t k = 0; k < lattice.size(); ++k) {
+    BOOST_TEST(def[k][0] == seed_default[k][0]);
+    BOOST_TEST(seed_a[k][0] == seed_a_again[k][0]);
+    same_ab += seed_a[k][0] == seed_b[k][0];
+    max_shift = std::max({max_shift, std::abs(seed_a[k][0] - lattice[k][0]), std::abs(seed_b[k][0] - lattice[k][0])});
+  }
+  BOOST_TEST(same_ab == 0u);
+  BOOST_TEST(max_shift > 0.0);
+  BOOST_TEST(max_shift <= 0.3 * 1.0e-5);
+  // out of range: named key and allowed range
+  const std::string e = error_of("spacing = 1.0e-5", "spacing = 1.0e-5\njitter = 0.1\njitter_seed = -1");
+  BOOST_TEST(contains(e, "bodies.0.jitter_seed"));
+  BOOST_TEST(contains(e, "[0, 2147483647]"));
 }

@@ -57,6 +57,12 @@ set_tests_properties(results_reader PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 add_test(NAME dt_table_front_speed COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_dt_table.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(dt_table_front_speed PROPERTIES TIMEOUT 60)
 
+# verification/glass_impact/ensemble_table.py: mean, sample standard deviation and range of
+# constructed runs' diameters (closed-form values), a non-perforated run left out of D_c.
+add_test(NAME ensemble_table_statistics
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_ensemble_table.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(ensemble_table_statistics PROPERTIES TIMEOUT 60)
+
 # verification/common/render_damage.py renders a run's damage to PNG through pvbatch (registered
 # where pvbatch is; skipped, exit 77, with neither $DISPLAY nor xvfb-run).
 if(MSPH_PVBATCH)

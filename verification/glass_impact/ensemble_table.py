@@ -36,10 +36,7 @@ def final_values(run):
     rows2 = None
     path = run / "snapshot_measures_rows2.json"
     if path.exists():
-        snapshots = json.loads(path.read_text())
-        if isinstance(snapshots, dict):
-            snapshots = snapshots["snapshots"]
-        rows2 = snapshots[-1]
+        rows2 = json.loads(path.read_text())[-1]  # a list of snapshots, as dt_table.py reads it
     return summary, rows2
 
 

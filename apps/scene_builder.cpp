@@ -381,6 +381,7 @@ std::unique_ptr<Run<Dim>> build_run(Scene& scene, const BuildLimits& limits) {
   ctl.snapshot_interval = out.number("snapshot_interval", ctl.end_time / 10, Range::non_negative());
   ctl.series_interval = out.number("series_interval", ctl.end_time / 1000, Range::non_negative());
   ctl.checkpoint_interval = out.number("checkpoint_interval", ctl.end_time / 10, Range::non_negative());
+  ctl.body_sums = out.boolean("body_sums", false);
 
   // [guard]: the checks after every step (core/run_guard.hpp), relative to each body's
   // reference density and initial smoothing length

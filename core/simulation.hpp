@@ -81,6 +81,9 @@ struct RunControl {
   double dt_floor = 0.0;           // a step below this stops the run
   double snapshot_interval = 0.0;  // 0: first and last only
   double series_interval = 0.0;    // 0: every step
+  // series.csv also has each body's momentum and kinetic energy (output.body_sums): the
+  // projectile's momentum history gives the contact force of an impact, F = -dp/dt
+  bool body_sums = false;
   double checkpoint_interval = 0.0;  // simulated seconds between checkpoints (0: none)
   int reorder_every = 50;          // steps between cell reorderings (0: never)
   double stop_kinetic_fraction = 0.0;  // > 0: stop when the kinetic energy falls below this
@@ -126,6 +129,24 @@ struct Simulation {
     Vec<Dim> p = Vec<Dim>::Zero();
     for (std::size_t i = 0; i < state.size(); ++i) p += state.m[i] * state.v[i];
     return p;
+  }
+  // The momentum and kinetic energy of each body's particles (eroded ones not counted: they
+  // are in removed_momentum and removed_energy), in the order of guard.body_names.
+  struct BodySums {
+    std::vector<Vec<Dim>> momentum;
+    std::vector<double> kinetic_energy;
+  };
+  BodySums body_sums() const {
+    BodySums b;
+    b.momentum.assign(guard.body_names.size(), Vec<Dim>::Zero());
+    b.kinetic_energy.assign(guard.body_names.size(), 0.0);
+    for (std::size_t i = 0; i < state.size(); ++i) {
+      const std::size_t k = state.body[i];
+      if (k >= b.momentum.size()) continue;
+      b.momentum[k] += state.m[i] * state.v[i];
+      b.kinetic_energy[k] += 0.5 * state.m[i] * state.v[i].squaredNorm();
+    }
+    return b;
   }
 
   // The stable step: the smallest vote of all packages.
@@ -213,6 +234,13 @@ struct Simulation {
       extra_values.clear();
       for (const auto& p : packages) p->series_values(extra_values);
       for (double v : extra_values) series << fmt::format(",{:.9g}", v);
+      if (control.body_sums) {
+        const BodySums b = body_sums();
+        for (std::size_t k = 0; k < b.momentum.size(); ++k) {
+          for (int a = 0; a < Dim; ++a) series << fmt::format(",{:.12e}", b.momentum[k][a]);
+          series << fmt::format(",{:.12e}", b.kinetic_energy[k]);
+        }
+      }
       series << "\n";
       guard_energy(K + U + removed_energy);
     };
@@ -231,6 +259,11 @@ struct Simulation {
           std::vector<std::string> extra;
           for (const auto& p : packages) p->series_header(extra);
           for (const auto& e : extra) series << "," << e;
+          if (control.body_sums)
+            for (const std::string& name : guard.body_names) {
+              for (int a = 0; a < Dim; ++a) series << "," << name << "_momentum_" << "xyz"[a];
+              series << "," << name << "_kinetic_energy";
+            }
         }
         series << "\n";
         initialise();

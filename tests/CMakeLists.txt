@@ -63,6 +63,12 @@ add_test(NAME ensemble_table_statistics
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_ensemble_table.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(ensemble_table_statistics PROPERTIES TIMEOUT 60)
 
+# verification/glass_impact/contact_force.py: the planar contact pressure fitted back from a
+# constructed sphere momentum history (closed form), and exit 2 without the body columns.
+add_test(NAME contact_force_fit
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_contact_force.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(contact_force_fit PROPERTIES TIMEOUT 60)
+
 # verification/common/render_damage.py renders a run's damage to PNG through pvbatch (registered
 # where pvbatch is; skipped, exit 77, with neither $DISPLAY nor xvfb-run).
 if(MSPH_PVBATCH)

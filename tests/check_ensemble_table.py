@@ -10,15 +10,11 @@ import sys
 import tempfile
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).parent))
+from checks import check, finish  # noqa: E402
+
 src = Path(sys.argv[1])
 script = src / "verification/glass_impact/ensemble_table.py"
-failed = False
-
-
-def check(cond, what):
-    global failed
-    print(("PASS: " if cond else "FAIL: ") + what)
-    failed |= not cond
 
 
 def stats_row(out, name):
@@ -54,4 +50,4 @@ with tempfile.TemporaryDirectory() as d:
     (Path(runs[1]) / "summary.json").write_text(json.dumps({"status": "stopped"}))
     bad = subprocess.run([sys.executable, str(script)] + runs, capture_output=True, text=True)
     check(bad.returncode == 1 and "not 'completed'" in bad.stderr, "an unfinished run is refused")
-sys.exit(1 if failed else 0)
+finish()

@@ -19,13 +19,8 @@ run, src = sys.argv[1], sys.argv[2]
 sys.path.insert(0, os.path.join(src, "verification", "common"))
 import msph_results as mr  # noqa: E402
 
-fail = []
-
-
-def check(ok, what):
-    print("%s: %s" % ("ok" if ok else "FAILED", what))
-    if not ok:
-        fail.append(what)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 
 def rel(a, b):
@@ -92,7 +87,4 @@ near = mr.read_snapshot((run, t_mid), ["pressure"])
 check(near["step"] == steps[3] and set(near) == {"pressure", "time", "step"},
       "read_snapshot((run, t)) gives the nearest snapshot, only the fields asked for")
 
-if fail:
-    print("FAILED: %d check(s)" % len(fail))
-    sys.exit(1)
-print("all checks passed")
+finish()

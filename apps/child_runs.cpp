@@ -1,6 +1,7 @@
 #include "apps/child_runs.hpp"
 
 #include <fcntl.h>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <spawn.h>
@@ -27,7 +28,7 @@ std::vector<std::string> arguments(const ChildRun& r) {
   return a;
 }
 
-pid_t spawn(const ChildRun& r) {
+pid_t spawn(const ChildRun& r, char** env) {
   std::error_code ec;
   fs::create_directories(r.out_dir, ec);
   std::vector<std::string> args = arguments(r);
@@ -43,12 +44,21 @@ pid_t spawn(const ChildRun& r) {
   pid_t pid = -1;
   // /proc/self/exe is this very program even when its file has been replaced (rebuilt) since it
   // started, so a long sweep keeps running the code it began with
-  if (posix_spawn(&pid, "/proc/self/exe", &fa, nullptr, argv.data(), environ) != 0) pid = -1;
+  if (posix_spawn(&pid, "/proc/self/exe", &fa, nullptr, argv.data(), env) != 0) pid = -1;
   posix_spawn_file_actions_destroy(&fa);
   return pid;
 }
 
 }  // namespace
+
+std::vector<std::string> child_environment(const std::vector<ChildRun>& runs, int jobs) {
+  std::vector<std::string> env;
+  for (char** e = environ; *e; ++e) env.emplace_back(*e);
+  bool threaded = false;
+  for (const ChildRun& r : runs) threaded |= r.threads > 1;
+  if (jobs > 1 && threaded && !std::getenv("OMP_WAIT_POLICY")) env.emplace_back("OMP_WAIT_POLICY=passive");
+  return env;
+}
 
 std::string shell_quote(const std::string& s) {
   if (s.find_first_of(" '\"$\\[]*?;&|<>()") == std::string::npos) return s;
@@ -78,12 +88,16 @@ void run_children(std::vector<ChildRun>& runs, int jobs, const std::function<voi
     std::chrono::steady_clock::time_point start;
   };
   std::map<pid_t, Running> running;
+  std::vector<std::string> env_strings = child_environment(runs, jobs);
+  std::vector<char*> env;
+  for (auto& e : env_strings) env.push_back(e.data());
+  env.push_back(nullptr);
   std::size_t next = 0;
   while (next < runs.size() || !running.empty()) {
     while (static_cast<int>(running.size()) < jobs && next < runs.size()) {
       const std::size_t k = next++;
       const auto start = std::chrono::steady_clock::now();
-      const pid_t pid = spawn(runs[k]);
+      const pid_t pid = spawn(runs[k], env.data());
       if (pid < 0) {
         runs[k].status = 127;
         on_done(k);

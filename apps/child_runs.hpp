@@ -25,6 +25,14 @@ std::string shell_quote(const std::string& s);
 // The `msph run` command line of a child, as a user would type it (for logs and batch systems).
 std::string child_command_line(const ChildRun& r);
 
+// The children's environment: this process's, with OMP_WAIT_POLICY=passive added when more than
+// one child runs at a time and some child has more than one thread (and the caller has not chosen
+// a policy). Children side by side then share the cores, and OpenMP threads that spin while they
+// wait (the default) take the cores the other children need: two quick-scene points of 1 us with
+// --jobs 2 --threads 2 took 10-11 s with passive waiting against 33-62 s spinning, with the same
+// series.csv (README.md, session 21). Scheduling only: the results are the same bits.
+std::vector<std::string> child_environment(const std::vector<ChildRun>& runs, int jobs);
+
 // Runs every child, `jobs` at a time; on_done(index) is called as each one ends.
 void run_children(std::vector<ChildRun>& runs, int jobs, const std::function<void(std::size_t)>& on_done);
 

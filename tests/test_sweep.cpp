@@ -6,10 +6,12 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <algorithm>
 #include <fstream>
 #include <set>
 
+#include "apps/child_runs.hpp"
 #include "apps/sweep_command.hpp"
 #include "test_support.hpp"
 
@@ -152,4 +154,35 @@ BOOST_AUTO_TEST_CASE(bad_variation_is_refused_before_running) {
   BOOST_TEST(!std::filesystem::exists(dir / "scheme.kernel=cubic_spline" / "summary.json"));  // nothing ran
   BOOST_TEST(test::run_msph("sweep " + test::source_path("verification/elastic_wave/bar_1d.toml") + " --vary scheme.kernel",
                             &err) == 2);
+}
+
+// Children side by side with more than one thread each get OMP_WAIT_POLICY=passive (spinning
+// waits took the cores the other child needed: 33-62 s against 10-11 s for two quick-scene points,
+// apps/child_runs.hpp); one child at a time, single-threaded children, or a policy the caller
+// chose leave the environment as it is.
+BOOST_AUTO_TEST_CASE(children_side_by_side_wait_passively) {
+  const auto count = [](const std::vector<std::string>& env, const std::string& entry) {
+    return std::count(env.begin(), env.end(), entry);
+  };
+  const auto policies = [](const std::vector<std::string>& env) {
+    return std::count_if(env.begin(), env.end(), [](const std::string& e) { return e.rfind("OMP_WAIT_POLICY=", 0) == 0; });
+  };
+  std::vector<msph::ChildRun> two(2), one(2);
+  for (auto& r : two) r.threads = 2;
+  const char* before = std::getenv("OMP_WAIT_POLICY");  // scripts/test sets one: restored below
+  const std::string saved = before ? before : "";
+  ::unsetenv("OMP_WAIT_POLICY");
+  BOOST_TEST(count(msph::child_environment(two, 2), "OMP_WAIT_POLICY=passive") == 1);
+  BOOST_TEST(policies(msph::child_environment(two, 1)) == 0);  // one at a time
+  BOOST_TEST(policies(msph::child_environment(one, 2)) == 0);  // one thread each
+  ::setenv("OMP_WAIT_POLICY", "active", 1);
+  const std::vector<std::string> chosen = msph::child_environment(two, 2);
+  BOOST_TEST(policies(chosen) == 1);
+  BOOST_TEST(count(chosen, "OMP_WAIT_POLICY=active") == 1);
+  ::unsetenv("OMP_WAIT_POLICY");
+  // everything else is passed on
+  ::setenv("MSPH_TEST_MARK", "1", 1);
+  BOOST_TEST(count(msph::child_environment(two, 2), "MSPH_TEST_MARK=1") == 1);
+  ::unsetenv("MSPH_TEST_MARK");
+  if (before) ::setenv("OMP_WAIT_POLICY", saved.c_str(), 1);
 }

@@ -2,8 +2,9 @@
 3 km/s) whose momentum follows the planar contact exactly, dp/dt = -p pi (2 R v tau - v^2 tau^2)
 with p = 30 GPa and first contact t0 = 1.3 ns, recorded every 0.4 ns. Every window after t0
 must give p to 0.1 % and t0 to 0.01 ns. The only error is that of the central differences, h^2/6
-times dF^2/dt^2 = -2 p pi v^2: relative to F at tau >= 0.7 ns it is below 2e-4, so 0.1 % could
-fail only if the fit were wrong. A run without the body columns must stop with exit status 2 and
+times d2F/dt2 = -2 p pi v^2, relative to F about h^2 v / (6 R tau): at most 4.6e-4, at the first
+sample of a window (tau = 0.7 ns), and the printed two decimals add 1.7e-4, so 0.1 % could fail
+only if the fit were wrong. A run without the body columns must stop with exit status 2 and
 name series.csv.
 Usage: python3 check_contact_force.py SOURCE_DIR. Exit 0 pass, 1 fail."""
 import json
@@ -14,7 +15,7 @@ import tempfile
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
-from checks import check, finish  # noqa: E402
+from checks import check, finish, table_rows  # noqa: E402
 
 src = Path(sys.argv[1])
 script = src / "verification/glass_impact/contact_force.py"
@@ -43,7 +44,7 @@ with tempfile.TemporaryDirectory() as d:
     out = subprocess.run([sys.executable, str(script), str(run), "--windows", windows],
                          capture_output=True, text=True)
     check(out.returncode == 0, f"the script runs (exit {out.returncode}: {out.stderr.strip()})")
-    rows = [[c.strip() for c in l.strip("|").split("|")] for l in out.stdout.splitlines()[2:]]
+    rows = table_rows(out.stdout)[1:]  # after the header
     check(len(rows) == 4, "one row per window")
     for r in rows:
         p_fit, t0_fit = float(r[2]) * 1e9, float(r[4]) * 1e-9

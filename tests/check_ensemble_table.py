@@ -11,16 +11,15 @@ import tempfile
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
-from checks import check, finish  # noqa: E402
+from checks import check, finish, table_rows  # noqa: E402
 
 src = Path(sys.argv[1])
 script = src / "verification/glass_impact/ensemble_table.py"
 
 
 def stats_row(out, name):
-    for line in out.splitlines():
-        cells = [c.strip() for c in line.strip("|").split("|")]
-        if cells and cells[0] == name:
+    for cells in table_rows(out):
+        if cells[0] == name:
             return cells[1:]
     return None
 

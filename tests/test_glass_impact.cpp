@@ -123,46 +123,30 @@ BOOST_AUTO_TEST_CASE(body_sums_close_the_balances) {
   BOOST_REQUIRE_MESSAGE(test::run_msph("run " + test::source_path("verification/glass_impact/quick.toml") +
                                            " --quiet --threads 2 --set simulation.end_time=4e-8 --set output.series_interval=0"
                                            " --set output.body_sums=true --out " + dir.string(), &err) == 0, err);
-  std::istringstream csv(test::read_text(dir / "series.csv"));
-  const auto split = [](const std::string& line) {
-    std::vector<std::string> out;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) out.push_back(cell);
-    return out;
+  const auto cols = test::read_csv_columns(dir / "series.csv");
+  const auto col = [&](const std::string& name) -> const std::vector<double>& {
+    const auto it = cols.find(name);
+    BOOST_REQUIRE_MESSAGE(it != cols.end(), "series.csv has no column " << name);
+    return it->second;
   };
-  std::string line;
-  std::getline(csv, line);
-  const std::vector<std::string> head = split(line);
-  const auto col = [&](const std::string& name) {
-    const auto it = std::find(head.begin(), head.end(), name);
-    BOOST_REQUIRE_MESSAGE(it != head.end(), "series.csv has no column " << name);
-    return static_cast<std::size_t>(it - head.begin());
-  };
-  const std::size_t c_t = col("t"), c_removed = col("removed"), c_p = col("momentum_y"), c_k = col("kinetic_energy"),
-                    c_ps = col("sphere_momentum_y"), c_pp = col("plate_momentum_y"),
-                    c_ks = col("sphere_kinetic_energy"), c_kp = col("plate_kinetic_energy");
-  std::vector<std::vector<double>> rows;
-  while (std::getline(csv, line)) {
-    std::vector<double> r;
-    for (const std::string& c : split(line)) r.push_back(std::stod(c));
-    rows.push_back(r);
-  }
-  BOOST_REQUIRE(rows.size() > 10);
-  const double p0 = std::abs(rows.front()[c_p]), k0 = rows.front()[c_k];
+  const auto &t = col("t"), &removed = col("removed"), &p = col("momentum_y"), &k = col("kinetic_energy"),
+             &ps = col("sphere_momentum_y"), &pp = col("plate_momentum_y"), &ks = col("sphere_kinetic_energy"),
+             &kp = col("plate_kinetic_energy");
+  BOOST_REQUIRE(t.size() > 10);
+  const double p0 = std::abs(p.front()), k0 = k.front();
   double worst_p = 0.0, worst_k = 0.0;
-  for (const auto& r : rows) {
-    BOOST_REQUIRE(r[c_removed] == 0.0);
-    worst_p = std::max(worst_p, std::abs(r[c_ps] + r[c_pp] - r[c_p]) / p0);
-    worst_k = std::max(worst_k, std::abs(r[c_ks] + r[c_kp] - r[c_k]) / k0);
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    BOOST_REQUIRE(removed[r] == 0.0);
+    worst_p = std::max(worst_p, std::abs(ps[r] + pp[r] - p[r]) / p0);
+    worst_k = std::max(worst_k, std::abs(ks[r] + kp[r] - k[r]) / k0);
   }
   BOOST_TEST_MESSAGE("body sums against the totals: momentum " << worst_p << ", kinetic energy " << worst_k
-                                                                << " (relative), to t = " << rows.back()[c_t] << " s");
+                                                                << " (relative), to t = " << t.back() << " s");
   BOOST_TEST(worst_p < 1e-11);
   BOOST_TEST(worst_k < 1e-11);
-  BOOST_TEST(rows.front()[c_pp] == 0.0);  // the plate starts at rest
-  BOOST_TEST(rows.back()[c_ps] > rows.front()[c_ps]);  // the sphere has slowed down ...
-  BOOST_TEST(rows.back()[c_pp] < 0.0);                 // ... and pushed the plate down
+  BOOST_TEST(pp.front() == 0.0);      // the plate starts at rest
+  BOOST_TEST(ps.back() > ps.front());  // the sphere has slowed down ...
+  BOOST_TEST(pp.back() < 0.0);         // ... and pushed the plate down
 }
 
 BOOST_AUTO_TEST_CASE(wave_arrival_at_distribution_1_spacing) {

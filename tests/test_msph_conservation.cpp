@@ -78,14 +78,6 @@ struct Balance {
   double momentum0[3] = {0.0, 0.0, 0.0};
 };
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  return out;
-}
-
 Balance run(const std::string& geometry, const std::string& bodies, int order, double cfl) {
   const auto dir = test::temp_dir("msph_conservation");
   std::string scene = kMaterial + bodies;
@@ -96,36 +88,23 @@ Balance run(const std::string& geometry, const std::string& bodies, int order, d
                                            " --set scheme.order=" + std::to_string(order) +
                                            " --set scheme.cfl=" + std::to_string(cfl) +
                                            (geometry == "3d" ? " --set simulation.end_time=2e-7" : ""), &err) == 0, err);
-  std::stringstream csv(test::read_text(dir / "o" / "series.csv"));
-  std::string line;
-  std::getline(csv, line);
-  const std::vector<std::string> head = split(line);
-  int e = -1, pk[3] = {-1, -1, -1};
+  const auto cols = test::read_csv_columns(dir / "o" / "series.csv");
   const int dims = geometry == "3d" ? 3 : 2;
-  for (int k = 0; k < int(head.size()); ++k) {
-    if (head[k] == "total_energy") e = k;
-    for (int a = 0; a < dims; ++a)
-      if (head[k] == std::string("momentum_") + "xyz"[a]) pk[a] = k;
+  BOOST_REQUIRE(cols.count("total_energy"));
+  const std::vector<double>& E = cols.at("total_energy");
+  const std::vector<double>* pk[3] = {nullptr, nullptr, nullptr};
+  for (int a = 0; a < dims; ++a) {
+    const std::string name = std::string("momentum_") + "xyz"[a];
+    BOOST_REQUIRE(cols.count(name));
+    pk[a] = &cols.at(name);
   }
-  BOOST_REQUIRE(e >= 0);
-  for (int a = 0; a < dims; ++a) BOOST_REQUIRE(pk[a] >= 0);
+  BOOST_REQUIRE(!E.empty());
   Balance b;
-  double E0 = 0.0;
-  bool first = true;
-  while (std::getline(csv, line)) {
-    const std::vector<std::string> c = split(line);
-    const double E = std::stod(c[e]);
-    double p[3] = {0.0, 0.0, 0.0};
-    for (int a = 0; a < dims; ++a) p[a] = std::stod(c[pk[a]]);
-    if (first) {
-      E0 = E;
-      for (int a = 0; a < 3; ++a) b.momentum0[a] = p[a];
-      first = false;
-    }
-    b.energy_error = std::max(b.energy_error, std::abs(E / E0 - 1.0));
-    for (int a = 0; a < 3; ++a) b.momentum_change[a] = p[a] - b.momentum0[a];
+  for (int a = 0; a < dims; ++a) b.momentum0[a] = (*pk[a])[0];
+  for (std::size_t r = 0; r < E.size(); ++r) {
+    b.energy_error = std::max(b.energy_error, std::abs(E[r] / E[0] - 1.0));
+    for (int a = 0; a < dims; ++a) b.momentum_change[a] = (*pk[a])[r] - b.momentum0[a];
   }
-  BOOST_REQUIRE(!first);
   return b;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
@@ -84,6 +85,29 @@ inline int run_msph(const std::string& args, std::string* err = nullptr, std::st
   if (err) *err = read_text(e);
   if (out) *out = read_text(o);
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// The columns of a CSV file with a header row (series.csv), by name: one vector per column, one
+// entry per row. Throws when the file cannot be read or a cell is not a number.
+inline std::map<std::string, std::vector<double>> read_csv_columns(const std::filesystem::path& p) {
+  const auto cells = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
+    return out;
+  };
+  std::stringstream csv(read_text(p));
+  std::string line;
+  std::getline(csv, line);
+  const std::vector<std::string> head = cells(line);
+  std::map<std::string, std::vector<double>> cols;
+  for (const auto& h : head) cols[h];
+  while (std::getline(csv, line)) {
+    const std::vector<std::string> c = cells(line);
+    if (c.size() != head.size()) throw std::runtime_error(p.string() + ": a row of " + std::to_string(c.size()) + " cells");
+    for (std::size_t k = 0; k < head.size(); ++k) cols[head[k]].push_back(std::stod(c[k]));
+  }
+  return cols;
 }
 
 // The number stored under "key" in a JSON text (first occurrence); NaN for null.

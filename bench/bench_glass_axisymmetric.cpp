@@ -111,6 +111,25 @@ void print(const Best& b, int threads) {
   std::fflush(stdout);
 }
 
+constexpr const char* usage =
+    "usage: bench_glass_axisymmetric [n ...] [--steps S] [--method classic|msph] [--order 1|2] "
+    "[--form strong|conservative] [--geometry axisymmetric|3d] [--skin S] [--threads T] [--repeat R]";
+
+// One line naming the bad argument and what is allowed, exit status 2 (the project's rule for bad input).
+[[noreturn]] void usage_error(const std::string& what) {
+  std::fprintf(stderr, "bench_glass_axisymmetric: %s; %s\n", what.c_str(), usage);
+  std::exit(2);
+}
+
+// argv[k] as a number > 0 (a particle count, a step or thread count), or a usage error.
+double positive_number(const std::string& option, const char* text) {
+  char* end = nullptr;
+  const double x = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !(x > 0.0) || !std::isfinite(x))
+    usage_error(fmt::format("{} '{}': expected a number > 0", option, text));
+  return x;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -121,35 +140,47 @@ int main(int argc, char** argv) {
   std::vector<int> thread_counts = {1, 2};
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
-    if (a == "--steps" && k + 1 < argc) steps = std::atol(argv[++k]);
-    else if (a == "--method" && k + 1 < argc) method = argv[++k];
-    else if (a == "--order" && k + 1 < argc) order = std::atoi(argv[++k]);
-    else if (a == "--form" && k + 1 < argc) form = argv[++k];
-    else if (a == "--geometry" && k + 1 < argc) geometry = argv[++k];
-    else if (a == "--skin" && k + 1 < argc) skin = argv[++k];
-    else if (a == "--threads" && k + 1 < argc) thread_counts = {std::atoi(argv[++k])};
-    else if (a == "--repeat" && k + 1 < argc) repeat = std::max(1, std::atoi(argv[++k]));
-    else sizes.push_back(std::atof(a.c_str()));
+    const bool has_value = k + 1 < argc;
+    if (a == "--help") {
+      std::printf("%s\n", usage);
+      return 0;
+    }
+    if (a.rfind("--", 0) == 0 && !has_value) usage_error(a + " needs a value");
+    if (a == "--steps") steps = long(positive_number(a, argv[++k]));
+    else if (a == "--method") method = argv[++k];
+    else if (a == "--order") order = int(positive_number(a, argv[++k]));
+    else if (a == "--form") form = argv[++k];
+    else if (a == "--geometry") geometry = argv[++k];
+    else if (a == "--skin") skin = argv[++k];
+    else if (a == "--threads") thread_counts = {int(positive_number(a, argv[++k]))};
+    else if (a == "--repeat") repeat = int(positive_number(a, argv[++k]));
+    else if (a.rfind("--", 0) == 0) usage_error("unknown option " + a);
+    else sizes.push_back(positive_number("particle count", argv[k]));
   }
-  if (geometry != "axisymmetric" && geometry != "3d") {
-    std::fprintf(stderr, "bench_glass_axisymmetric: --geometry %s: expected axisymmetric or 3d\n", geometry.c_str());
-    return 2;
-  }
+  if (method != "classic" && method != "msph") usage_error("--method " + method + ": expected classic or msph");
+  if (order != 1 && order != 2) usage_error(fmt::format("--order {}: expected 1 or 2", order));
+  if (form != "strong" && form != "conservative") usage_error("--form " + form + ": expected strong or conservative");
+  if (geometry != "axisymmetric" && geometry != "3d") usage_error("--geometry " + geometry + ": expected axisymmetric or 3d");
   const bool three_d = geometry == "3d";
   if (sizes.empty()) sizes = {1e4, 1e5};
   std::printf("| particles | threads | steps | wall s | particle-steps/s | neighbours %% | scheme %% | materials %% | other %% |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   // Repeats interleave the thread counts (1, 2, 1, 2, ...) so that each sees the same drift of
   // this machine's speed; the fastest run of each is printed.
-  for (double n : sizes) {
-    const std::string text = scene_text(n, method, order, form, three_d, skin);
-    std::vector<Best> best(thread_counts.size());
-    for (int k = 0; k < repeat; ++k)
-      for (std::size_t t = 0; t < thread_counts.size(); ++t) {
-        if (three_d) bench<3>(text, steps, thread_counts[t], best[t]);
-        else bench<2>(text, steps, thread_counts[t], best[t]);
-      }
-    for (std::size_t t = 0; t < thread_counts.size(); ++t) print(best[t], thread_counts[t]);
+  try {
+    for (double n : sizes) {
+      const std::string text = scene_text(n, method, order, form, three_d, skin);
+      std::vector<Best> best(thread_counts.size());
+      for (int k = 0; k < repeat; ++k)
+        for (std::size_t t = 0; t < thread_counts.size(); ++t) {
+          if (three_d) bench<3>(text, steps, thread_counts[t], best[t]);
+          else bench<2>(text, steps, thread_counts[t], best[t]);
+        }
+      for (std::size_t t = 0; t < thread_counts.size(); ++t) print(best[t], thread_counts[t]);
+    }
+  } catch (const msph::SceneError& e) {  // e.g. --skin out of range: the scene's own message
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
   }
   return 0;
 }

@@ -147,8 +147,7 @@ template <class Shape, int Order>
 CollocationSolution solve_elastostatic(const RectangleLattice& lat, const ElastostaticProblem& prob,
                                        SparseSolverKind solver = SparseSolverKind::umfpack,
                                        double rcond_min = default_rcond_min) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
   const SparseOperators<Order, 2> ops = lattice_operators<Shape, Order>(lat, rcond_min);
 
   const Eigen::Index n = static_cast<Eigen::Index>(lat.size());
@@ -207,15 +206,7 @@ CollocationSolution solve_elastostatic(const RectangleLattice& lat, const Elasto
   }
   const SparseColMatrix Ac(block_matrix_2x2(B));
 
-  CollocationSolution s;
-  s.assembly_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  s.unknowns = static_cast<std::size_t>(2 * n);
-  s.nonzeros = static_cast<std::size_t>(Ac.nonZeros());
-  s.levels = ops.levels;
-  s.rcond_min_seen = ops.rcond_min_seen;
-  s.solver = solve_sparse(Ac, rhs, solver);
-  s.u = s.solver.x;
-  return s;
+  return solve_collocation(Ac, rhs, ops, t0, solver);
 }
 
 }  // namespace msph

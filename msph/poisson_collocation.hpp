@@ -73,8 +73,7 @@ template <class Shape, int Order>
 CollocationSolution solve_poisson(const RectangleLattice& lat, const PoissonProblem& prob,
                                   SparseSolverKind solver = SparseSolverKind::umfpack,
                                   double rcond_min = default_rcond_min) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
   const SparseOperators<Order, 2> ops = lattice_operators<Shape, Order>(lat, rcond_min);
 
   const Eigen::Index n = static_cast<Eigen::Index>(lat.size());
@@ -111,15 +110,7 @@ CollocationSolution solve_poisson(const RectangleLattice& lat, const PoissonProb
       row_scaled(ops.gradient(1), ny);
   const SparseColMatrix Ac(A);
 
-  CollocationSolution s;
-  s.assembly_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  s.unknowns = static_cast<std::size_t>(n);
-  s.nonzeros = static_cast<std::size_t>(Ac.nonZeros());
-  s.levels = ops.levels;
-  s.rcond_min_seen = ops.rcond_min_seen;
-  s.solver = solve_sparse(Ac, b, solver);
-  s.u = s.solver.x;
-  return s;
+  return solve_collocation(Ac, b, ops, t0, solver);
 }
 
 }  // namespace msph

@@ -121,13 +121,20 @@ constexpr const char* usage =
   std::exit(2);
 }
 
-// argv[k] as a number > 0 (a particle count, a step or thread count), or a usage error.
+// text as a number > 0 (a particle count, e.g. 1e5), or a usage error.
 double positive_number(const std::string& option, const char* text) {
   char* end = nullptr;
   const double x = std::strtod(text, &end);
   if (end == text || *end != '\0' || !(x > 0.0) || !std::isfinite(x))
     usage_error(fmt::format("{} '{}': expected a number > 0", option, text));
   return x;
+}
+
+// text as a whole number >= 1 (steps, order, threads, repeats), or a usage error.
+int positive_integer(const std::string& option, const char* text) {
+  const double x = positive_number(option, text);
+  if (x != std::floor(x) || x > 1e9) usage_error(fmt::format("{} '{}': expected a whole number >= 1", option, text));
+  return int(x);
 }
 
 }  // namespace
@@ -146,14 +153,14 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (a.rfind("--", 0) == 0 && !has_value) usage_error(a + " needs a value");
-    if (a == "--steps") steps = long(positive_number(a, argv[++k]));
+    if (a == "--steps") steps = positive_integer(a, argv[++k]);
     else if (a == "--method") method = argv[++k];
-    else if (a == "--order") order = int(positive_number(a, argv[++k]));
+    else if (a == "--order") order = positive_integer(a, argv[++k]);
     else if (a == "--form") form = argv[++k];
     else if (a == "--geometry") geometry = argv[++k];
     else if (a == "--skin") skin = argv[++k];
-    else if (a == "--threads") thread_counts = {int(positive_number(a, argv[++k]))};
-    else if (a == "--repeat") repeat = int(positive_number(a, argv[++k]));
+    else if (a == "--threads") thread_counts = {positive_integer(a, argv[++k])};
+    else if (a == "--repeat") repeat = positive_integer(a, argv[++k]);
     else if (a.rfind("--", 0) == 0) usage_error("unknown option " + a);
     else sizes.push_back(positive_number("particle count", argv[k]));
   }

@@ -24,6 +24,7 @@
 #include <fmt/format.h>
 
 #include "apps/scene_builder.hpp"
+#include "bench/bench_arguments.hpp"
 
 namespace {
 
@@ -111,31 +112,10 @@ void print(const Best& b, int threads) {
   std::fflush(stdout);
 }
 
-constexpr const char* usage =
+constexpr msph::bench::Arguments args{
+    "bench_glass_axisymmetric",
     "usage: bench_glass_axisymmetric [n ...] [--steps S] [--method classic|msph] [--order 1|2] "
-    "[--form strong|conservative] [--geometry axisymmetric|3d] [--skin S] [--threads T] [--repeat R]";
-
-// One line naming the bad argument and what is allowed, exit status 2 (the project's rule for bad input).
-[[noreturn]] void usage_error(const std::string& what) {
-  std::fprintf(stderr, "bench_glass_axisymmetric: %s; %s\n", what.c_str(), usage);
-  std::exit(2);
-}
-
-// text as a number > 0 (a particle count, e.g. 1e5), or a usage error.
-double positive_number(const std::string& option, const char* text) {
-  char* end = nullptr;
-  const double x = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !(x > 0.0) || !std::isfinite(x))
-    usage_error(fmt::format("{} '{}': expected a number > 0", option, text));
-  return x;
-}
-
-// text as a whole number >= 1 (steps, order, threads, repeats), or a usage error.
-int positive_integer(const std::string& option, const char* text) {
-  const double x = positive_number(option, text);
-  if (x != std::floor(x) || x > 1e9) usage_error(fmt::format("{} '{}': expected a whole number >= 1", option, text));
-  return int(x);
-}
+    "[--form strong|conservative] [--geometry axisymmetric|3d] [--skin S] [--threads T] [--repeat R]"};
 
 }  // namespace
 
@@ -149,25 +129,25 @@ int main(int argc, char** argv) {
     const std::string a = argv[k];
     const bool has_value = k + 1 < argc;
     if (a == "--help") {
-      std::printf("%s\n", usage);
+      std::printf("%s\n", args.usage);
       return 0;
     }
-    if (a.rfind("--", 0) == 0 && !has_value) usage_error(a + " needs a value");
-    if (a == "--steps") steps = positive_integer(a, argv[++k]);
+    if (a.rfind("--", 0) == 0 && !has_value) args.fail(a + " needs a value");
+    if (a == "--steps") steps = args.whole_number(a, argv[++k]);
     else if (a == "--method") method = argv[++k];
-    else if (a == "--order") order = positive_integer(a, argv[++k]);
+    else if (a == "--order") order = int(args.whole_number(a, argv[++k]));
     else if (a == "--form") form = argv[++k];
     else if (a == "--geometry") geometry = argv[++k];
     else if (a == "--skin") skin = argv[++k];
-    else if (a == "--threads") thread_counts = {positive_integer(a, argv[++k])};
-    else if (a == "--repeat") repeat = positive_integer(a, argv[++k]);
-    else if (a.rfind("--", 0) == 0) usage_error("unknown option " + a);
-    else sizes.push_back(positive_number("particle count", argv[k]));
+    else if (a == "--threads") thread_counts = {int(args.whole_number(a, argv[++k]))};
+    else if (a == "--repeat") repeat = int(args.whole_number(a, argv[++k]));
+    else if (a.rfind("--", 0) == 0) args.fail("unknown option " + a);
+    else sizes.push_back(args.positive_number("particle count", argv[k]));
   }
-  if (method != "classic" && method != "msph") usage_error("--method " + method + ": expected classic or msph");
-  if (order != 1 && order != 2) usage_error(fmt::format("--order {}: expected 1 or 2", order));
-  if (form != "strong" && form != "conservative") usage_error("--form " + form + ": expected strong or conservative");
-  if (geometry != "axisymmetric" && geometry != "3d") usage_error("--geometry " + geometry + ": expected axisymmetric or 3d");
+  if (method != "classic" && method != "msph") args.fail("--method " + method + ": expected classic or msph");
+  if (order != 1 && order != 2) args.fail(fmt::format("--order {}: expected 1 or 2", order));
+  if (form != "strong" && form != "conservative") args.fail("--form " + form + ": expected strong or conservative");
+  if (geometry != "axisymmetric" && geometry != "3d") args.fail("--geometry " + geometry + ": expected axisymmetric or 3d");
   const bool three_d = geometry == "3d";
   if (sizes.empty()) sizes = {1e4, 1e5};
   std::printf("| particles | threads | steps | wall s | particle-steps/s | neighbours %% | scheme %% | materials %% | other %% |\n");

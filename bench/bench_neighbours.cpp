@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_arguments.hpp"
 #include "core/cell_list.hpp"
 #include "core/domain.hpp"
 #include "core/neighbour_list.hpp"
@@ -131,25 +132,15 @@ void run(const std::vector<std::size_t>& sizes, const std::vector<int>& threads)
   }
 }
 
-// argv's whole word as an integer >= least, or one line naming it and exit status 2.
-long whole_number(const char* what, const char* text, long least) {
-  char* end = nullptr;
-  const long x = std::strtol(text, &end, 10);
-  if (end == text || *end != '\0' || x < least) {
-    std::fprintf(stderr, "bench_neighbours: %s '%s': expected an integer >= %ld; usage: bench_neighbours [max_n [threads ...]]\n",
-                 what, text, least);
-    std::exit(2);
-  }
-  return x;
-}
+constexpr msph::bench::Arguments args{"bench_neighbours", "usage: bench_neighbours [max_n [threads ...]]"};
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::size_t max_n = 1000000;
-  if (argc > 1) max_n = std::size_t(whole_number("max_n", argv[1], 10000));
+  if (argc > 1) max_n = std::size_t(args.whole_number("max_n", argv[1], 10000));
   std::vector<int> threads;
-  for (int k = 2; k < argc; ++k) threads.push_back(int(whole_number("threads", argv[k], 1)));
+  for (int k = 2; k < argc; ++k) threads.push_back(int(args.whole_number("threads", argv[k])));
   if (threads.empty()) {
     threads.push_back(1);
     if (omp_get_max_threads() > 1) threads.push_back(omp_get_max_threads());

@@ -192,15 +192,42 @@ class MsphScheme final : public Package<Dim> {
     {
       FallbackCounts local;
       std::size_t local_fell = 0, local_example = n, local_surface = 0, local_strong = 0;
-#pragma omp for schedule(dynamic, 256)
-      for (std::size_t i = 0; i < n; ++i) {
-        const PackedFields fi = fe(i);
-        Sys sys(h_e[i]);
-        typename Sys::Terms self;  // i itself (d = 0)
-        sys.terms(Vec<Dim>::Zero(), V_e[i], h_e[i], self);
-        sys.accumulate(self, PackedFields::Zero());
+      // Whether particle i is a free-surface particle (order 2 only: its chain starts at order 1).
+      const auto surface_particle = [&](std::size_t i, const Sys& sys) {
+        if constexpr (Order == 2) {
+          if (conservative) {
+            // free_surface_tractions' test, read off the assembled system: K~_00 = sum_j V_j W_ij
+            // and K~_a0 = -l sum_j V_j grad_i,a W_ij (taylor_system.hpp)
+            const typename Sys::Matrix& Km = sys.scaled_matrix();
+            const bool at = Km(0, 0) < surface_kernel_sum && Km.col(0).template segment<Dim>(1).squaredNorm() > 0.0;
+            local_surface += at;
+            return at;
+          }
+          return !surface_flag_.empty() && surface_flag_[i] != 0;
+        } else {
+          (void)i;
+          (void)sys;
+          return false;
+        }
+      };
+      // One particle's Taylor system, its own term, the viscosity's pair sums and its surface flag.
+      struct Assembled {
+        explicit Assembled(double h) : sys(h) {}
+        Sys sys;
+        typename Sys::Terms self;
         Vec<Dim> dv_visc = Vec<Dim>::Zero();
         double de_visc = 0.0;
+        bool surface = false;
+      };
+      // Particle i's Taylor system over its neighbours and itself, and the viscosity's pair sums.
+      const auto assemble = [&](std::size_t i, Assembled& p) {
+        Sys& sys = p.sys;
+        typename Sys::Terms& self = p.self;
+        Vec<Dim>& dv_visc = p.dv_visc;
+        double& de_visc = p.de_visc;
+        const PackedFields fi = fe(i);
+        sys.terms(Vec<Dim>::Zero(), V_e[i], h_e[i], self);  // i itself (d = 0)
+        sys.accumulate(self, PackedFields::Zero());
         // The neighbours' terms are computed a chunk at a time and summed after the chunk (in the
         // order of the row, the same sums as one add() per neighbour): summed at once, each sum
         // read test functions still in the store buffer, which the processor cannot forward to
@@ -232,21 +259,15 @@ class MsphScheme final : public Package<Dim> {
           }
         }
         sum_pending();
+        p.surface = surface_particle(i, sys);
+      };
+      // The solve at particle i (with top, its top-level inverse taken beforehand) and its rates.
+      const auto finish = [&](std::size_t i, const Assembled& p, const typename Sys::TopInverse* top) {
+        const Sys& sys = p.sys;
+        const bool at_surface = p.surface;
         typename Sys::GradientOperator G_local;  // the strong form's operator, for the strength test
         typename Sys::GradientOperator* const Gi = conservative ? &T_[i] : (Order == 2 ? &G_local : nullptr);
         typename Sys::Result D;
-        bool at_surface = false;
-        if constexpr (Order == 2) {
-          if (conservative) {
-            // free_surface_tractions' test, read off the assembled system: K~_00 = sum_j V_j W_ij
-            // and K~_a0 = -l sum_j V_j grad_i,a W_ij (taylor_system.hpp)
-            const typename Sys::Matrix& Km = sys.scaled_matrix();
-            at_surface = Km(0, 0) < surface_kernel_sum && Km.col(0).template segment<Dim>(1).squaredNorm() > 0.0;
-            local_surface += at_surface;
-          } else {
-            at_surface = !surface_flag_.empty() && surface_flag_[i];
-          }
-        }
         if (at_surface) {
           // free-surface particles: order 1 (the one-sided order-2 system is accurate only
           // near its condition limit there and destabilises the strong form); lower levels as usual
@@ -258,7 +279,7 @@ class MsphScheme final : public Package<Dim> {
             local_example = std::min(local_example, i);
           }
         } else {
-          CorrectionLevel got = sys.solve(PackedFields::Zero(), D, default_rcond_min, Gi);
+          CorrectionLevel got = sys.solve(PackedFields::Zero(), D, default_rcond_min, Gi, top);
           if (got == CorrectionLevel::order2 && sys.order2_too_strong(order2_strength_ratio_max, *Gi, D, default_rcond_min)) {
             got = CorrectionLevel::order1;
             ++local_strong;
@@ -279,7 +300,7 @@ class MsphScheme final : public Package<Dim> {
           // (conservative_stress_force.hpp) and adds sigma_i sum_j w_ij = T_i sum_j V_j psi_ij here;
           // the neighbours' sum_j V~ psi~ is the constant column of K~ (P~_0 = 1) less i's own term
           *Gi = sig_[i] * *Gi;
-          div = sys.weight_sum(*Gi, sys.scaled_matrix().col(0) - self.psi);
+          div = sys.weight_sum(*Gi, sys.scaled_matrix().col(0) - p.self.psi);
         }
         if constexpr (NF == F)
           for (int a = 0; a < Dim; ++a)
@@ -307,10 +328,35 @@ class MsphScheme final : public Package<Dim> {
         if (stress) sigma3 += s.S[i];
         const Mat3 D3 = 0.5 * (L3 + L3.transpose());
         r.drho[i] = drho;
-        r.dv[i] = div / rho + dv_visc;
-        r.de[i] = (sigma3.cwiseProduct(D3)).sum() / rho + de_visc;
+        r.dv[i] = div / rho + p.dv_visc;
+        r.de[i] = (sigma3.cwiseProduct(D3)).sum() / rho + p.de_visc;
         r.dx[i] = s.v[i];
         if (stress) s.L[i] = L3;
+      };
+      // Two particles at a time: their top-level eliminations run side by side
+      // (TaylorSystem::top_inverses; the same bits as one at a time). Free-surface particles
+      // (order 2) start their chain at order 1 and are solved alone.
+#pragma omp for schedule(dynamic, 128)
+      for (std::size_t q = 0; q < (n + 1) / 2; ++q) {
+        const std::size_t i0 = 2 * q, i1 = 2 * q + 1;
+        Assembled p0(h_e[i0]);
+        assemble(i0, p0);
+        if (i1 < n) {
+          Assembled p1(h_e[i1]);
+          assemble(i1, p1);
+          if (!p0.surface && !p1.surface) {
+            const Sys* const pair[2] = {&p0.sys, &p1.sys};
+            typename Sys::TopInverse top[2];
+            Sys::template top_inverses<2>(pair, top);
+            finish(i0, p0, &top[0]);
+            finish(i1, p1, &top[1]);
+          } else {
+            finish(i0, p0, nullptr);
+            finish(i1, p1, nullptr);
+          }
+        } else {
+          finish(i0, p0, nullptr);
+        }
       }
 #pragma omp critical
       {

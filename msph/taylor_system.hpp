@@ -179,16 +179,38 @@ class TaylorSystem {
     return G * psi_sum;
   }
 
+  // The inverse of the top level's matrix (order 2: K~; order 1: K~, which is then its own
+  // order-1 block) and its reciprocal condition number, as solve_at computes them.
+  struct TopInverse {
+    Matrix inv;
+    double rcond = 0.0;
+  };
+  // The top-level inverses of L systems, the L eliminations side by side
+  // (gauss_jordan_inverse_lanes: the same bits as one at a time, in less time).
+  template <int L>
+  static void top_inverses(const TaylorSystem* const (&sys)[L], TopInverse (&top)[L]) {
+    const Matrix* m[L];
+    Matrix* inv[L];
+    for (int l = 0; l < L; ++l) {
+      m[l] = &sys[l]->K_;
+      inv[l] = &top[l].inv;
+    }
+    double rc[L];
+    gauss_jordan_inverse_lanes<N, L>(m, inv, rc);
+    for (int l = 0; l < L; ++l) top[l].rcond = rc[l];
+  }
+
   // Solves K D = B at the highest level whose matrix passes the condition test; f_i are the
   // particle's own values (used by the two SPH levels). Returns the level used; never fails
   // (the sph level always succeeds) and gives finite D for finite input. With G, also that
   // level's gradient operator (see GradientOperator).
+  // With top, the top level's inverse computed beforehand (top_inverses).
   Level solve(const Fields& f_i, Result& D, double rcond_min = default_rcond_min,
-              GradientOperator* G = nullptr) const {
+              GradientOperator* G = nullptr, const TopInverse* top = nullptr) const {
     if constexpr (Order == 2) {
-      if (solve_at(Level::order2, f_i, D, rcond_min, G)) return Level::order2;
+      if (solve_level(Level::order2, f_i, D, rcond_min, G, top)) return Level::order2;
     }
-    if (solve_at(Level::order1, f_i, D, rcond_min, G)) return Level::order1;
+    if (solve_level(Level::order1, f_i, D, rcond_min, G, Order == 1 ? top : nullptr)) return Level::order1;
     if (solve_at(Level::normalised_sph, f_i, D, rcond_min, G)) return Level::normalised_sph;
     solve_at(Level::sph, f_i, D, rcond_min, G);
     return Level::sph;
@@ -198,64 +220,7 @@ class TaylorSystem {
   // condition test or the level is above Order.
   bool solve_at(Level level, const Fields& f_i, Result& D, double rcond_min = default_rcond_min,
                 GradientOperator* G = nullptr) const {
-    switch (level) {
-      case Level::order2:
-        if constexpr (Order == 2) {
-          Result Ds;
-          Matrix inv;
-          if (!solve_block<N>(K_, B_, Ds, rcond_min, inv)) return false;
-          unscale(Ds, D);
-          if (G) {
-            *G = inv.template middleRows<Dim>(1);
-            unscale_operator(*G);
-          }
-          return true;
-        } else {
-          return false;
-        }
-      case Level::order1: {
-        Eigen::Matrix<double, N1, F> Ds;
-        Eigen::Matrix<double, N1, N1> inv;
-        if (!solve_block<N1>(K_.template topLeftCorner<N1, N1>(), B_.template topRows<N1>(), Ds,
-                             rcond_min, inv))
-          return false;
-        D.setZero();
-        D.template topRows<N1>() = Ds;
-        unscale(D, D);
-        if (G) {
-          G->setZero();
-          G->template leftCols<N1>() = inv.template middleRows<Dim>(1);
-          unscale_operator(*G);
-        }
-        return true;
-      }
-      case Level::normalised_sph: {
-        if (!(l_ > 0.0)) return false;
-        const Eigen::Matrix<double, Dim, F> rhs = sph_sum(f_i);  // -(sum V (f_j - f_i) grad_i W) l
-        Eigen::Matrix<double, Dim, F> g;
-        Eigen::Matrix<double, Dim, Dim> inv;
-        if (!solve_block<Dim>(K_.template block<Dim, Dim>(1, 1), rhs, g, rcond_min, inv)) return false;
-        D.setZero();
-        D.row(0) = f_i;
-        D.template middleRows<Dim>(1) = g * inv_l_;
-        if (G) {
-          G->setZero();
-          G->template middleCols<Dim>(1) = inv;  // gradient columns: l^0
-        }
-        return true;
-      }
-      case Level::sph: {
-        D.setZero();
-        D.row(0) = f_i;
-        if (l_ > 0.0) D.template middleRows<Dim>(1) = -sph_sum(f_i) * inv_l_;
-        if (G) {
-          G->setZero();
-          G->template middleCols<Dim>(1) = -Eigen::Matrix<double, Dim, Dim>::Identity();
-        }
-        return true;
-      }
-    }
-    return false;
+    return solve_level(level, f_i, D, rcond_min, G, nullptr);
   }
 
   // Strength of a gradient operator G of this system (as solve_at returns it): the largest
@@ -351,6 +316,76 @@ class TaylorSystem {
     for (int a = 0; a < Dim; ++a) inv_volume_ *= inv_l_;
   }
 
+  // solve_at, with the top level's inverse taken from top where given (solve).
+  bool solve_level(Level level, const Fields& f_i, Result& D, double rcond_min, GradientOperator* G,
+                   const TopInverse* top) const {
+    switch (level) {
+      case Level::order2:
+        if constexpr (Order == 2) {
+          Result Ds;
+          Matrix own;
+          const Matrix& inv = top ? top->inv : own;
+          const double rc = top ? top->rcond : gauss_jordan_inverse<N>(K_, own);
+          if (!solve_with(inv, rc, B_, Ds, rcond_min)) return false;
+          unscale(Ds, D);
+          if (G) {
+            *G = inv.template middleRows<Dim>(1);
+            unscale_operator(*G);
+          }
+          return true;
+        } else {
+          return false;
+        }
+      case Level::order1: {
+        Eigen::Matrix<double, N1, F> Ds;
+        Eigen::Matrix<double, N1, N1> own;
+        const Eigen::Matrix<double, N1, N1>* inv_p = &own;
+        if constexpr (N1 == N) {  // order 1 is the top level
+          if (top) inv_p = &top->inv;
+        }
+        const Eigen::Matrix<double, N1, N1>& inv = *inv_p;
+        const double rc = inv_p == &own ? gauss_jordan_inverse<N1>(K_.template topLeftCorner<N1, N1>(), own) : top->rcond;
+        if (!solve_with(inv, rc, B_.template topRows<N1>(), Ds, rcond_min)) return false;
+        D.setZero();
+        D.template topRows<N1>() = Ds;
+        unscale(D, D);
+        if (G) {
+          G->setZero();
+          G->template leftCols<N1>() = inv.template middleRows<Dim>(1);
+          unscale_operator(*G);
+        }
+        return true;
+      }
+      case Level::normalised_sph: {
+        if (!(l_ > 0.0)) return false;
+        const Eigen::Matrix<double, Dim, F> rhs = sph_sum(f_i);  // -(sum V (f_j - f_i) grad_i W) l
+        Eigen::Matrix<double, Dim, F> g;
+        Eigen::Matrix<double, Dim, Dim> inv;
+        if (!solve_with(inv, gauss_jordan_inverse<Dim>(K_.template block<Dim, Dim>(1, 1), inv), rhs, g, rcond_min))
+          return false;
+        D.setZero();
+        D.row(0) = f_i;
+        D.template middleRows<Dim>(1) = g * inv_l_;
+        if (G) {
+          G->setZero();
+          G->template middleCols<Dim>(1) = inv;  // gradient columns: l^0
+        }
+        return true;
+      }
+      case Level::sph: {
+        D.setZero();
+        D.row(0) = f_i;
+        if (l_ > 0.0) D.template middleRows<Dim>(1) = -sph_sum(f_i) * inv_l_;
+        if (G) {
+          G->setZero();
+          G->template middleCols<Dim>(1) = -Eigen::Matrix<double, Dim, Dim>::Identity();
+        }
+        return true;
+      }
+    }
+    return false;
+  }
+
   // B~_a - f_i K~_a0 = l sum_j V_j (f_j - f_i) dW/dx_j,a = -l sum_j V_j (f_j - f_i) grad_i,a W.
   Eigen::Matrix<double, Dim, F> sph_sum(const Fields& f_i) const {
     return B_.template middleRows<Dim>(1) - K_.template block<Dim, 1>(1, 0) * f_i;
@@ -379,10 +414,10 @@ class TaylorSystem {
     return gauss_jordan_inverse<M>(a, inv);
   }
 
-  // x = a^-1 b (and the inverse) if a passes the condition test and x is finite.
-  template <int M, class A, class Bm, class X>
-  static bool solve_block(const A& a, const Bm& b, X& x, double rcond_min, Eigen::Matrix<double, M, M>& inv) {
-    const double rc = gauss_jordan_inverse<M>(a, inv);
+  // x = a^-1 b from the inverse of a and its reciprocal condition number rc, if a passes the
+  // condition test and x is finite.
+  template <class Inv, class Bm, class X>
+  static bool solve_with(const Inv& inv, double rc, const Bm& b, X& x, double rcond_min) {
     if (!(rc >= rcond_min)) return false;  // also rejects NaN
     x.noalias() = inv * b;
     return x.allFinite();

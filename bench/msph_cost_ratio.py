@@ -44,6 +44,12 @@ def particle_steps_per_second(bench, n, steps, threads, extra, pin):
     return float(rows[0].split("|")[5])
 
 
+def bad_input(message):
+    """One line on standard error and exit status 2, as for any bad input (README.md)."""
+    print(message, file=sys.stderr)
+    sys.exit(2)
+
+
 def median_interval(values, level):
     """(low, high, coverage): the order-statistic interval for the median (see the header)."""
     x = sorted(values)
@@ -69,7 +75,7 @@ def main():
     p.add_argument("--level", type=float, default=0.95)
     a = p.parse_args()
     if a.rounds < 1 or a.steps < 1 or not 0.0 < a.level < 1.0 or min(a.threads) < 1:
-        sys.exit("msph_cost_ratio: --rounds and --steps must be >= 1, --threads >= 1, --level in (0, 1)")
+        bad_input("msph_cost_ratio: --rounds and --steps must be >= 1, --threads >= 1, --level in (0, 1)")
 
     speed = {(name, t): [] for name, _ in CASES for t in a.threads}
     for r in range(a.rounds):

@@ -333,29 +333,39 @@ class MsphScheme final : public Package<Dim> {
         r.dx[i] = s.v[i];
         if (stress) s.L[i] = L3;
       };
-      // Two particles at a time: their top-level eliminations run side by side
+      // Order 2: two particles at a time, their top-level eliminations side by side
       // (TaylorSystem::top_inverses; the same bits as one at a time). Free-surface particles
-      // (order 2) start their chain at order 1 and are solved alone.
+      // start their chain at order 1 and are solved alone. Order 1 (3 x 3 systems in 2D): one at
+      // a time; the pairs were not faster there (bench/README.md, "Session 24").
+      if constexpr (Order == 1) {
+#pragma omp for schedule(dynamic, 256)
+        for (std::size_t i = 0; i < n; ++i) {
+          Assembled p(h_e[i]);
+          assemble(i, p);
+          finish(i, p, nullptr);
+        }
+      } else {
 #pragma omp for schedule(dynamic, 128)
-      for (std::size_t q = 0; q < (n + 1) / 2; ++q) {
-        const std::size_t i0 = 2 * q, i1 = 2 * q + 1;
-        Assembled p0(h_e[i0]);
-        assemble(i0, p0);
-        if (i1 < n) {
-          Assembled p1(h_e[i1]);
-          assemble(i1, p1);
-          if (!p0.surface && !p1.surface) {
-            const Sys* const pair[2] = {&p0.sys, &p1.sys};
-            typename Sys::TopInverse top[2];
-            Sys::template top_inverses<2>(pair, top);
-            finish(i0, p0, &top[0]);
-            finish(i1, p1, &top[1]);
+        for (std::size_t q = 0; q < (n + 1) / 2; ++q) {
+          const std::size_t i0 = 2 * q, i1 = 2 * q + 1;
+          Assembled p0(h_e[i0]);
+          assemble(i0, p0);
+          if (i1 < n) {
+            Assembled p1(h_e[i1]);
+            assemble(i1, p1);
+            if (!p0.surface && !p1.surface) {
+              const Sys* const pair[2] = {&p0.sys, &p1.sys};
+              typename Sys::TopInverse top[2];
+              Sys::template top_inverses<2>(pair, top);
+              finish(i0, p0, &top[0]);
+              finish(i1, p1, &top[1]);
+            } else {
+              finish(i0, p0, nullptr);
+              finish(i1, p1, nullptr);
+            }
           } else {
             finish(i0, p0, nullptr);
-            finish(i1, p1, nullptr);
           }
-        } else {
-          finish(i0, p0, nullptr);
         }
       }
 #pragma omp critical

@@ -30,9 +30,10 @@ namespace msph {
 // inv(r, idx[c]) = a[idx[r]][c]. Every update writes a whole row, so that each row is stored and
 // loaded in the same pieces (single-entry stores that the next whole-row loads could not be
 // forwarded from cost a fifth of this function's samples before session 12: perf annotate).
-// The steps are unrolled (k is a constant in each, and the selections on c == k fold away), and
-// every row is updated, the pivot row too (that update is overwritten by the scaled pivot row),
-// so that no branch depends on which row is the pivot.
+// With two or more lanes the steps are unrolled (k is a constant in each, and the selections on
+// c == k fold away), and every row is updated, the pivot row too (that update is overwritten by
+// the scaled pivot row), so that no branch depends on which row is the pivot. One lane keeps the
+// loop and skips the pivot row: unrolled, it measured slower (bench/README.md, "Session 24").
 // The L lanes go step by step side by side, each with the same operations in the same order as
 // alone (the same bits): one elimination is a chain of dependent steps (the pivot search, the
 // pivot's division, the row updates) that leaves the processor waiting; independent chains
@@ -69,8 +70,7 @@ void gauss_jordan_inverse_lanes(const A* const (&m)[L], Eigen::Matrix<double, M,
       done[l] = !std::isfinite(all[l]);
       if (done[l]) rc[l] = std::nan("");
     }
-#pragma GCC unroll 16
-    for (int k = 0; k < M; ++k) {
+    const auto step = [&](int k) {
       double d[L];
       for (int l = 0; l < L; ++l) {
         d[l] = 0.0;  // a failed lane goes on with zeros; its values are not used
@@ -99,11 +99,18 @@ void gauss_jordan_inverse_lanes(const A* const (&m)[L], Eigen::Matrix<double, M,
         alignas(16) double row[M];
         for (int c = 0; c < M; ++c) row[c] = (c == k ? 1.0 : a[l][pr][c]) * d[l];
         for (int r = 0; r < M; ++r) {
+          if (L == 1 && r == pr) continue;
           const double f = a[l][r][k];
           for (int c = 0; c < M; ++c) a[l][r][c] = (c == k ? 0.0 : a[l][r][c]) - f * row[c];
         }
         for (int c = 0; c < M; ++c) a[l][pr][c] = row[c];
       }
+    };
+    if constexpr (L > 1) {
+#pragma GCC unroll 16
+      for (int k = 0; k < M; ++k) step(k);
+    } else {
+      for (int k = 0; k < M; ++k) step(k);
     }
     for (int l = 0; l < L; ++l) {
       if (done[l]) {

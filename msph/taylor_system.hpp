@@ -179,8 +179,8 @@ class TaylorSystem {
     return G * psi_sum;
   }
 
-  // The inverse of the top level's matrix (order 2: K~; order 1: K~, which is then its own
-  // order-1 block) and its reciprocal condition number, as solve_at computes them.
+  // The inverse of the order-2 matrix K~ and its reciprocal condition number, as solve_at
+  // computes them (Order = 2; MSPH-1 solves one particle at a time: bench/README.md, "Session 24").
   struct TopInverse {
     Matrix inv;
     double rcond = 0.0;
@@ -189,6 +189,7 @@ class TaylorSystem {
   // (gauss_jordan_inverse_lanes: the same bits as one at a time, in less time).
   template <int L>
   static void top_inverses(const TaylorSystem* const (&sys)[L], TopInverse (&top)[L]) {
+    static_assert(Order == 2, "the top-level inverses are taken beforehand at order 2 only");
     const Matrix* m[L];
     Matrix* inv[L];
     for (int l = 0; l < L; ++l) {
@@ -204,13 +205,13 @@ class TaylorSystem {
   // particle's own values (used by the two SPH levels). Returns the level used; never fails
   // (the sph level always succeeds) and gives finite D for finite input. With G, also that
   // level's gradient operator (see GradientOperator).
-  // With top, the top level's inverse computed beforehand (top_inverses).
+  // With top (order 2), K~'s inverse computed beforehand (top_inverses).
   Level solve(const Fields& f_i, Result& D, double rcond_min = default_rcond_min,
               GradientOperator* G = nullptr, const TopInverse* top = nullptr) const {
     if constexpr (Order == 2) {
       if (solve_level(Level::order2, f_i, D, rcond_min, G, top)) return Level::order2;
     }
-    if (solve_level(Level::order1, f_i, D, rcond_min, G, Order == 1 ? top : nullptr)) return Level::order1;
+    if (solve_at(Level::order1, f_i, D, rcond_min, G)) return Level::order1;
     if (solve_at(Level::normalised_sph, f_i, D, rcond_min, G)) return Level::normalised_sph;
     solve_at(Level::sph, f_i, D, rcond_min, G);
     return Level::sph;
@@ -316,7 +317,7 @@ class TaylorSystem {
     for (int a = 0; a < Dim; ++a) inv_volume_ *= inv_l_;
   }
 
-  // solve_at, with the top level's inverse taken from top where given (solve).
+  // solve_at, with the order-2 inverse taken from top where given (solve).
   bool solve_level(Level level, const Fields& f_i, Result& D, double rcond_min, GradientOperator* G,
                    const TopInverse* top) const {
     switch (level) {
@@ -338,13 +339,8 @@ class TaylorSystem {
         }
       case Level::order1: {
         Eigen::Matrix<double, N1, F> Ds;
-        Eigen::Matrix<double, N1, N1> own;
-        const Eigen::Matrix<double, N1, N1>* inv_p = &own;
-        if constexpr (N1 == N) {  // order 1 is the top level
-          if (top) inv_p = &top->inv;
-        }
-        const Eigen::Matrix<double, N1, N1>& inv = *inv_p;
-        const double rc = inv_p == &own ? gauss_jordan_inverse<N1>(K_.template topLeftCorner<N1, N1>(), own) : top->rcond;
+        Eigen::Matrix<double, N1, N1> inv;
+        const double rc = gauss_jordan_inverse<N1>(K_.template topLeftCorner<N1, N1>(), inv);
         if (!solve_with(inv, rc, B_.template topRows<N1>(), Ds, rcond_min)) return false;
         D.setZero();
         D.template topRows<N1>() = Ds;

@@ -161,7 +161,7 @@ BOOST_AUTO_TEST_CASE(lanes_give_the_bits_of_one_at_a_time) {
 
 BOOST_AUTO_TEST_CASE(taylor_systems_two_at_a_time) {
   // Two order-2 systems over jittered neighbourhoods: solve with the inverses of top_inverses
-  // gives the plain solve's D and G bit for bit (also for order 1, where the top level is order 1).
+  // gives the plain solve's D and G bit for bit.
   std::mt19937 rng(23);
   std::uniform_real_distribution<double> u(-0.3, 0.3);
   const double dx = 1e-3, h = 1.3e-3;
@@ -193,5 +193,4 @@ BOOST_AUTO_TEST_CASE(taylor_systems_two_at_a_time) {
     }
   };
   check(std::integral_constant<int, 2>{});
-  check(std::integral_constant<int, 1>{});
 }

@@ -220,7 +220,9 @@ class MsphScheme final : public Package<Dim> {
         bool surface = false;
       };
       // Particle i's Taylor system over its neighbours and itself, and the viscosity's pair sums.
-      const auto assemble = [&](std::size_t i, Assembled& p) {
+      // Inlined by force: GCC kept it out of line in every instantiation (from 5daee76 on), and
+      // the call cost 1-3 % more instructions per MSPH run (callgrind, bench/README.md, "Session 25").
+      const auto assemble = [&](std::size_t i, Assembled& p) __attribute__((always_inline)) {
         Sys& sys = p.sys;
         typename Sys::Terms& self = p.self;
         Vec<Dim>& dv_visc = p.dv_visc;

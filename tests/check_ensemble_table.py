@@ -3,6 +3,9 @@ runs whose D_fs (D = 1) is 6, 7 and 8 mm have mean 7.00, sample standard deviati
 mean 14.3 %) and range / mean 29 %; a D_c that is null in one run (not perforated) is left out of
 its statistics (2 runs: 2.0 and 3.0 mm, mean 2.50, sd 0.71); the two-row columns come from each
 run's last snapshot; a run whose summary is not 'completed' stops the script with exit status 1.
+With --at 7.5 the values come from each run's snapshot at 7.5 us (snapshot_measures.json; its
+30 us snapshot, 1.5 mm larger, is not read): D_fs (D = 1) mean 7.50, sd 1.00, also for a run
+whose summary says 'stopped'; --at 5 (no snapshot there) stops it with exit status 2.
 Usage: python3 check_ensemble_table.py SOURCE_DIR. Exit 0 pass, 1 fail."""
 import json
 import subprocess
@@ -36,6 +39,10 @@ with tempfile.TemporaryDirectory() as d:
         last = dict(summary, t_s=7.5e-6, front_failed_diameter_mm=dfs + 1.0)
         first = dict(last, t_s=0.0, front_failed_diameter_mm=0.0)
         (run / "snapshot_measures_rows2.json").write_text(json.dumps([first, last]))
+        at75 = dict(summary, t_s=7.5e-6, front_failed_diameter_mm=dfs + 0.5)
+        (run / "snapshot_measures.json").write_text(
+            json.dumps([dict(at75, t_s=0.0), at75, dict(at75, t_s=3.0e-5, front_failed_diameter_mm=dfs + 2.0)]))
+        (run / "snapshot_measures_rows2.json").write_text(json.dumps([first, last, dict(last, t_s=3.0e-5)]))
         runs.append(str(run))
     out = subprocess.run([sys.executable, str(script)] + runs, capture_output=True, text=True, check=True).stdout
     print(out)
@@ -49,4 +56,12 @@ with tempfile.TemporaryDirectory() as d:
     (Path(runs[1]) / "summary.json").write_text(json.dumps({"status": "stopped"}))
     bad = subprocess.run([sys.executable, str(script)] + runs, capture_output=True, text=True)
     check(bad.returncode == 1 and "not 'completed'" in bad.stderr, "an unfinished run is refused")
+    at = subprocess.run([sys.executable, str(script), "--at", "7.5"] + runs, capture_output=True, text=True)
+    print(at.stdout, at.stderr)
+    check(at.returncode == 0, "--at 7.5 reads a stopped run's snapshot")
+    check(stats_row(at.stdout, "D_fs D=1")[:3] == ["3", "7.50", "1.00"], "--at 7.5: D_fs D=1 from the 7.5 us snapshot")
+    check(stats_row(at.stdout, "D_fs D=1 (2 rows)")[:3] == ["3", "8.00", "1.00"], "--at 7.5: two-row values at 7.5 us")
+    none = subprocess.run([sys.executable, str(script), "--at", "5"] + runs, capture_output=True, text=True)
+    check(none.returncode == 2 and "no snapshot within" in none.stderr and none.stderr.count("\n") == 1,
+          "--at a time with no snapshot: one line, exit status 2")
 finish()

@@ -12,8 +12,15 @@ RUN/snapshot_measures_rows2.json exists (`msph measure RUN --set measurements.0.
 It prints one markdown row per run and, per quantity, the mean, the sample standard deviation,
 the extremes and the range as a percentage of the mean.
 
-  verification/glass_impact/ensemble_table.py RUN [RUN ...]
+With --at T (microseconds) every value is read from the run's snapshot at time T instead of its
+end: the one-row values from RUN/snapshot_measures.json (`msph measure RUN`), the two-row ones from
+RUN/snapshot_measures_rows2.json, each the snapshot within 0.01 us of T (a run that went on past T,
+or stopped there, then compares with runs that ended at T; session 25 set distribution 2's
+30 us lattice run beside jittered runs that end at 7.5 us).
+
+  verification/glass_impact/ensemble_table.py [--at T] RUN [RUN ...]
 """
+import argparse
 import json
 import statistics
 import sys
@@ -40,15 +47,41 @@ def final_values(run):
     return summary, rows2
 
 
+def snapshot_at(run, name, t_us):
+    """The measures of RUN/name's snapshot within 0.01 us of t_us; exit status 2 when there is none."""
+    path = run / name
+    if not path.exists():
+        print(f"ensemble_table.py: {path}: missing (--at needs it: msph measure {run})", file=sys.stderr)
+        sys.exit(2)
+    for snap in json.loads(path.read_text()):
+        if abs(snap["t_s"] * 1e6 - t_us) < 0.01:
+            return snap
+    print(f"ensemble_table.py: {path}: no snapshot within 0.01 us of --at {t_us} us", file=sys.stderr)
+    sys.exit(2)
+
+
+def values_at(run, t_us):
+    """(one-row values, two-row values or None) of a run folder at t_us; t_s as end_time_s."""
+    one = dict(snapshot_at(run, "snapshot_measures.json", t_us))
+    one["end_time_s"] = one["t_s"]
+    rows2 = snapshot_at(run, "snapshot_measures_rows2.json", t_us) if (run / "snapshot_measures_rows2.json").exists() else None
+    return one, rows2
+
+
 def fmt(v):
     return "-" if v is None else f"{v:.2f}"
 
 
 def main():
-    runs = [Path(a) for a in sys.argv[1:]]
-    if not runs:
-        sys.exit(__doc__)
-    data = [(run, *final_values(run)) for run in runs]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--at", type=float, default=None, metavar="T", help="read every run at T microseconds")
+    parser.add_argument("runs", nargs="+", type=Path, metavar="RUN")
+    args = parser.parse_args()
+    runs = args.runs
+    if args.at is None:
+        data = [(run, *final_values(run)) for run in runs]
+    else:
+        data = [(run, *values_at(run, args.at)) for run in runs]
     with_rows2 = all(r2 is not None for _, _, r2 in data)
     head = [label for _, label in QUANTITIES]
     if with_rows2:

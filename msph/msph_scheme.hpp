@@ -220,7 +220,7 @@ class MsphScheme final : public Package<Dim> {
         bool surface = false;
       };
       // Particle i's Taylor system over its neighbours and itself, and the viscosity's pair sums.
-      // Inlined by force: GCC kept it out of line in every instantiation (from 5daee76 on), and
+      // Inlined by force: GCC kept it out of line in every instantiation (since f4878af split the loop body), and
       // the call cost 1-3 % more instructions per MSPH run (callgrind, bench/README.md, "Session 25").
       const auto assemble = [&](std::size_t i, Assembled& p) __attribute__((always_inline)) {
         Sys& sys = p.sys;

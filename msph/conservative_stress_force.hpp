@@ -16,8 +16,11 @@
 // its source's operator at the mirror image of i, and its stress is R sigma_p R, so
 // sigma_j w_ji = R T_p psi(R (x_i - x_j)) V_i (R R = I). One psi serves both weights of a pair:
 // psi_m(-R d) = s_m psi_m(d), s = +1 for the value, -R_a for the gradient entry a and R_a R_b for
-// the second derivative ab. A gather over each particle's row: thread-parallel, and the same bits
-// on any number of threads.
+// the second derivative ab. The first pass stores each operator with the pair reversed,
+// T_p S (S = diag(s) for R = I: its gradient columns negated; reverse_pair_direction), so that a
+// real j's weight is the plain product (T_j S) psi(x_j - x_i) and a ghost's takes the signs
+// s(R) S = (1, R_a, R_a R_b); the sign flips are exact, the same bits as taking s per pair. A
+// gather over each particle's row: thread-parallel, and the same bits on any number of threads.
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -30,12 +33,21 @@
 
 namespace msph {
 
-// Sys: the TaylorSystem of the operators; T: sigma_j G_j of every real particle (first pass);
-// f: the extended masses, smoothing lengths and volumes of the evaluation.
+// T_i S, the stress operator T_i = sigma_i G_i with the pair reversed (S: the header), as the
+// first pass stores it.
+template <int Dim, class Operator>
+void reverse_pair_direction(Operator& T) {
+  T.template middleCols<Dim>(1) *= -1.0;
+}
+
+// Sys: the TaylorSystem of the operators; T: T_j S of every real particle (first pass,
+// reverse_pair_direction); f: the extended masses, smoothing lengths and volumes of the
+// evaluation; Vr: scratch, set here to the V_j of the sums over the extended particles.
 template <class Sys, int Dim>
 void add_conservative_stress_force(const NeighbourSearch<Dim>& nb, const NeighbourFields<Dim>& f,
                                    const std::vector<typename Sys::GradientOperator>& T,
-                                   bool axisymmetric, const ParticleState<Dim>& s, Rates<Dim>& r) {
+                                   bool axisymmetric, const ParticleState<Dim>& s, Rates<Dim>& r,
+                                   std::vector<double>& Vr) {
   using Basis = typename Sys::Basis;
   const std::size_t n = s.size();
   const NeighbourList& list = nb.list();
@@ -44,17 +56,20 @@ void add_conservative_stress_force(const NeighbourSearch<Dim>& nb, const Neighbo
   const std::vector<double>& h_e = f.h;
   const std::vector<double>& V_e = f.V;
   const std::vector<MirrorPlane>& planes = nb.planes();
-  const auto signs = [](const Vec<Dim>& R) {  // s for the flips R
+  const auto mirror_signs = [](const Vec<Dim>& R) {  // s(R) S for the flips R
     typename Basis::Vector sg;
     sg[0] = 1.0;
-    for (int a = 0; a < Dim; ++a) sg[1 + a] = -R[a];
+    for (int a = 0; a < Dim; ++a) sg[1 + a] = R[a];
     if constexpr (Basis::second_order_size > 0) {
       for (int a = 0; a < Dim; ++a)
         for (int b = a; b < Dim; ++b) sg[Basis::index(a, b)] = R[a] * R[b];
     }
     return sg;
   };
-  const typename Basis::Vector real_signs = signs(Vec<Dim>::Ones());
+  // V_j as the sums take it, once per particle or ghost instead of once per pair (the same product)
+  Vr.resize(V_e.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t j = 0; j < Vr.size(); ++j) Vr[j] = axisymmetric ? std::abs(X[j][0]) * V_e[j] : V_e[j];
   // Each neighbour's test functions are computed a chunk at a time and the products taken after
   // the chunk, so that the products do not read test functions still in the store buffer (as in
   // MsphScheme::particle_rates); the sum runs over the row in its order either way.
@@ -69,15 +84,15 @@ void add_conservative_stress_force(const NeighbourSearch<Dim>& nb, const Neighbo
     const auto add_pending = [&] {
       for (int k = 0; k < pending; ++k) {
         const Index j = js[k];
-        const double Vj = axisymmetric ? std::abs(X[j][0]) * V_e[j] : V_e[j];
+        const double Vj = Vr[j];
         if (j < n) {
-          force += Sys::weight(T[j], real_signs, psi[k], Vj);
+          force += Sys::weight(T[j], psi[k], Vj);
         } else {
           Vec<Dim> R = Vec<Dim>::Ones();
           const std::uint32_t mask = nb.ghost_planes(j - n);
           for (std::size_t q = 0; q < planes.size(); ++q)
             if (mask & (1u << q)) R[planes[q].axis] = -R[planes[q].axis];
-          force += R.cwiseProduct(Sys::weight(T[nb.ghost_source(j - n)], signs(R), psi[k], Vj));
+          force += R.cwiseProduct(Sys::weight(T[nb.ghost_source(j - n)], mirror_signs(R), psi[k], Vj));
         }
       }
       pending = 0;

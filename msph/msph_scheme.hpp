@@ -90,7 +90,7 @@ class MsphScheme final : public Package<Dim> {
       // the Taylor systems only need the velocity (the stress enters through the operators)
       T_.resize(n);
       particle_rates<Dim>(s, r, [this](std::size_t j) { return Eigen::Matrix<double, 1, Dim>(f_.v[j].transpose()); });
-      add_conservative_stress_force<System>(nb_, f_, T_, opt_.axisymmetric, s, r);
+      add_conservative_stress_force<System>(nb_, f_, T_, opt_.axisymmetric, s, r, Vr_);
     } else {
       // the fields of every particle and ghost packed once (each is read by all its neighbours)
       nb_.extend(sig_, sige_, reflect_tensor<Mat<Dim>>);
@@ -303,6 +303,7 @@ class MsphScheme final : public Package<Dim> {
           // the neighbours' sum_j V~ psi~ is the constant column of K~ (P~_0 = 1) less i's own term
           *Gi = sig_[i] * *Gi;
           div = sys.weight_sum(*Gi, sys.scaled_matrix().col(0) - p.self.psi);
+          reverse_pair_direction<Dim>(*Gi);  // as the second pass reads it
         }
         if constexpr (NF == F)
           for (int a = 0; a < Dim; ++a)
@@ -400,8 +401,9 @@ class MsphScheme final : public Package<Dim> {
   std::vector<Mat<Dim>> sig_, sige_;
   std::vector<Fields> fe_;  // pack(v, sigma) over particles and ghosts
   // conservative form: each particle's stress operator T_i = sigma_i G_i (G_i its gradient
-  // operator, TaylorSystem::GradientOperator), as the second pass uses it
+  // operator, TaylorSystem::GradientOperator) with the pair reversed, as the second pass uses it
   std::vector<typename System::GradientOperator> T_;
+  std::vector<double> Vr_;  // the second pass's volumes (add_conservative_stress_force)
   FallbackCounts last_counts_;
   std::size_t fell_ = 0, fell_example_ = 0;
   bool traction_free_ = true;

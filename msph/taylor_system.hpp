@@ -128,8 +128,10 @@ class TaylorSystem {
   // K~ += V~ psi~ P~^T, B~ += V~ psi~ f^T.
   void accumulate(const Terms& t, const Fields& f) {
     // written out: Eigen's outer-product update was an out-of-line call (measured with perf:
-    // 8 % of an MSPH-2 run); column by column, as K_ is stored
-    for (int c = 0; c < N; ++c)
+    // 8 % of an MSPH-2 run); column by column, as K_ is stored. Column 0 adds psi itself: P~_0 = 1
+    // (monomials), and the product by it is exact, so the same bits without the multiplications
+    for (int m = 0; m < N; ++m) K_(m, 0) += t.psi[m];
+    for (int c = 1; c < N; ++c)
       for (int m = 0; m < N; ++m) K_(m, c) += t.psi[m] * t.P[c];
     for (int c = 0; c < F; ++c)
       for (int m = 0; m < N; ++m) B_(m, c) += t.psi[m] * f[c];

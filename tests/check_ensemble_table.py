@@ -4,7 +4,8 @@ mean 14.3 %) and range / mean 29 %; a D_c that is null in one run (not perforate
 its statistics (2 runs: 2.0 and 3.0 mm, mean 2.50, sd 0.71); the two-row columns come from each
 run's last snapshot; a run whose summary is not 'completed' stops the script with exit status 1.
 With --at 7.5 the values come from each run's snapshot at 7.5 us (snapshot_measures.json; its
-30 us snapshot, 1.5 mm larger, is not read): D_fs (D = 1) mean 7.50, sd 1.00, also for a run
+30 us snapshot, 1.5 mm larger, is not read, nor one at 7.496 us listed before it: the nearest
+snapshot within 0.01 us is taken): D_fs (D = 1) mean 7.50, sd 1.00, also for a run
 whose summary says 'stopped'; --at 5 (no snapshot there) stops it with exit status 2.
 Usage: python3 check_ensemble_table.py SOURCE_DIR. Exit 0 pass, 1 fail."""
 import json
@@ -41,7 +42,8 @@ with tempfile.TemporaryDirectory() as d:
         (run / "snapshot_measures_rows2.json").write_text(json.dumps([first, last]))
         at75 = dict(summary, t_s=7.5e-6, front_failed_diameter_mm=dfs + 0.5)
         (run / "snapshot_measures.json").write_text(
-            json.dumps([dict(at75, t_s=0.0), at75, dict(at75, t_s=3.0e-5, front_failed_diameter_mm=dfs + 2.0)]))
+            json.dumps([dict(at75, t_s=0.0), dict(at75, t_s=7.496e-6, front_failed_diameter_mm=dfs + 4.0), at75,
+                        dict(at75, t_s=3.0e-5, front_failed_diameter_mm=dfs + 2.0)]))
         (run / "snapshot_measures_rows2.json").write_text(json.dumps([first, last, dict(last, t_s=3.0e-5)]))
         runs.append(str(run))
     out = subprocess.run([sys.executable, str(script)] + runs, capture_output=True, text=True, check=True).stdout

@@ -48,14 +48,16 @@ def final_values(run):
 
 
 def snapshot_at(run, name, t_us):
-    """The measures of RUN/name's snapshot within 0.01 us of t_us; exit status 2 when there is none."""
+    """The measures of RUN/name's snapshot nearest t_us, within 0.01 us of it; exit status 2 when
+    there is none. Nearest, not first: a run continued from a checkpoint at its old end time also
+    writes the snapshot that falls due at that time one step later (session 26: 7.5 and 7.5004 us)."""
     path = run / name
     if not path.exists():
         print(f"ensemble_table.py: {path}: missing (--at needs it: msph measure {run})", file=sys.stderr)
         sys.exit(2)
-    for snap in json.loads(path.read_text()):
-        if abs(snap["t_s"] * 1e6 - t_us) < 0.01:
-            return snap
+    near = [snap for snap in json.loads(path.read_text()) if abs(snap["t_s"] * 1e6 - t_us) < 0.01]
+    if near:
+        return min(near, key=lambda snap: abs(snap["t_s"] * 1e6 - t_us))
     print(f"ensemble_table.py: {path}: no snapshot within 0.01 us of --at {t_us} us", file=sys.stderr)
     sys.exit(2)
 

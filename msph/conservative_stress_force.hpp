@@ -42,7 +42,8 @@ void reverse_pair_direction(Operator& T) {
 
 // Sys: the TaylorSystem of the operators; T: T_j S of every real particle (first pass,
 // reverse_pair_direction); f: the extended masses, smoothing lengths and volumes of the
-// evaluation; Vr: scratch, set here to the V_j of the sums over the extended particles.
+// evaluation; Vr: scratch, set here (axisymmetric mode) to the V_j of the sums over the
+// extended particles.
 template <class Sys, int Dim>
 void add_conservative_stress_force(const NeighbourSearch<Dim>& nb, const NeighbourFields<Dim>& f,
                                    const std::vector<typename Sys::GradientOperator>& T,
@@ -66,10 +67,14 @@ void add_conservative_stress_force(const NeighbourSearch<Dim>& nb, const Neighbo
     }
     return sg;
   };
-  // V_j as the sums take it, once per particle or ghost instead of once per pair (the same product)
-  Vr.resize(V_e.size());
+  // V_j as the sums take it: V_e itself in plane geometry; |r_j| V_j in the axisymmetric mode, once
+  // per particle or ghost instead of once per pair (the same product)
+  if (axisymmetric) {
+    Vr.resize(V_e.size());
 #pragma omp parallel for schedule(static)
-  for (std::size_t j = 0; j < Vr.size(); ++j) Vr[j] = axisymmetric ? std::abs(X[j][0]) * V_e[j] : V_e[j];
+    for (std::size_t j = 0; j < Vr.size(); ++j) Vr[j] = std::abs(X[j][0]) * V_e[j];
+  }
+  const std::vector<double>& V_sum = axisymmetric ? Vr : V_e;
   // Each neighbour's test functions are computed a chunk at a time and the products taken after
   // the chunk, so that the products do not read test functions still in the store buffer (as in
   // MsphScheme::particle_rates); the sum runs over the row in its order either way.
@@ -84,7 +89,7 @@ void add_conservative_stress_force(const NeighbourSearch<Dim>& nb, const Neighbo
     const auto add_pending = [&] {
       for (int k = 0; k < pending; ++k) {
         const Index j = js[k];
-        const double Vj = Vr[j];
+        const double Vj = V_sum[j];
         if (j < n) {
           force += Sys::weight(T[j], psi[k], Vj);
         } else {

@@ -346,10 +346,23 @@ struct Simulation {
       throw;
     }
     if (tty) std::fprintf(stderr, "\n");
-    if (last_snapshot_t_ < t) snapshots.write(state, t, steps);
+    // The last state is a snapshot. It stands for every snapshot due by now: the loop ends within a
+    // relative 1e-12 of the end time, and a due time summed from the interval can lie a rounding
+    // above it (15 x 0.5 us = 7.500000000000002 us), so without this a run continued from here
+    // wrote that snapshot again after its first step.
+    const bool final_snapshot = last_snapshot_t_ < t;
+    if (final_snapshot) {
+      snapshots.write(state, t, steps);
+      last_snapshot_t_ = t;
+      if (control.snapshot_interval > 0)
+        while (next_snapshot_ <= t + 1e-9 * control.snapshot_interval) next_snapshot_ += control.snapshot_interval;
+    }
     // With checkpoints on, the run's last state is one too, so that a restart with a later
-    // simulation.end_time continues from where this run ended (README, "Running on past the end time").
-    if (control.checkpoint_interval > 0 && last_checkpoint_t_ < t) write_checkpoint(series, snapshots, elapsed());
+    // simulation.end_time continues from where this run ended (README, "Running on past the end
+    // time"); written again when the last step wrote one before the final snapshot, which a
+    // restart would otherwise drop and write again one step later.
+    if (control.checkpoint_interval > 0 && (last_checkpoint_t_ < t || final_snapshot))
+      write_checkpoint(series, snapshots, elapsed());
     wall_s = elapsed();
     series.commit();
 

@@ -325,6 +325,35 @@ BOOST_AUTO_TEST_CASE(extended_and_rescheduled_restart) {
   }
 }
 
+// A run continued from the checkpoint of its end time writes each due snapshot once, and keeps
+// the snapshot of that end time. 15 snapshot intervals of 0.5 us add up to 7.500000000000002e-6 s,
+// one rounding above the end time 7.5e-6 s, so the last step does not find that snapshot due and
+// the run writes its last state as the snapshot after the loop. Before session 27 a continued run
+// then wrote the 7.5 us snapshot again after its first step (7.55 us here): beside the end-time one
+// when the end-time checkpoint followed it (checkpoints every 0.5 us: snapshots at 7.5 and 7.5004
+// us in the glass-impact runs continued from 7.5 us), and in its place when the last step had
+// already written a checkpoint (every 1.5 us: 5 x 1.5 us is not above 7.5 us).
+BOOST_AUTO_TEST_CASE(restart_from_the_end_time_writes_each_snapshot_once) {
+  for (const char* checkpoint_interval : {"5e-7", "1.5e-6"}) {
+    BOOST_TEST_CONTEXT("output.checkpoint_interval = " << checkpoint_interval) {
+      const fs::path run = test::temp_dir(std::string("restart_end_snapshot_") + checkpoint_interval);
+      const std::string base = "run " + kScene + " --set bodies.0.spacing=7.62e-4 --set output.snapshot_interval=5e-7 " +
+                               "--set output.checkpoint_interval=" + checkpoint_interval + " --threads 1 --quiet --out " +
+                               run.string();
+      std::string err;
+      BOOST_REQUIRE_MESSAGE(test::run_msph(base + " --set simulation.end_time=7.5e-6", &err) == 0, err);
+      const auto a = snapshot_index(run);
+      BOOST_REQUIRE(a.size() == 16u);  // 0, 0.5, ..., 7.5 us
+      BOOST_REQUIRE(std::stod(a[15].time) == 7.5e-6);
+      BOOST_REQUIRE_MESSAGE(test::run_msph(base + " --set simulation.end_time=8e-6 --restart " + run.string(), &err) == 0, err);
+      const auto b = snapshot_index(run);
+      BOOST_TEST(b.size() == 17u);  // 0, 0.5, ..., 7.5, 8 us
+      for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) BOOST_TEST(b[k].time == a[k].time);
+      if (b.size() == 17u) BOOST_TEST(std::stod(b[16].time) == 8e-6);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(unusable_checkpoints_are_refused) {
   const fs::path dir = test::temp_dir("restart_refused"), good = dir / "good", full = dir / "full";
   const std::string sets = "--set bodies.0.spacing=7.62e-4 --set simulation.end_time=4e-6 "

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "materials/damage/damage.hpp"
+#include "materials/damage/johnson_holmquist2_bulking.hpp"
 #include "materials/eos/eos.hpp"
 #include "materials/failure/failure.hpp"
 #include "materials/material_point.hpp"
@@ -39,10 +40,12 @@ struct Material {
   std::unique_ptr<Damage> damage;     // optional
   std::unique_ptr<Failure> failure;   // optional (spall)
   std::unique_ptr<Thermal> thermal;   // present when a model needs temperature
+  JohnsonHolmquist2Bulking bulking;   // JH-2 damage only (scene key damage.bulking; beta = 0: off)
 
   bool has_strength() const { return strength != nullptr; }
   bool is_plastic() const { return strength && strength->plastic(); }
   bool needs_temperature() const { return thermal != nullptr; }
+  bool has_bulking() const { return bulking.beta > 0.0; }
   double shear_modulus() const { return strength ? strength->shear_modulus() : 0.0; }
 
   // Sound speed used for the time step and the artificial viscosity: the longitudinal speed
@@ -64,10 +67,12 @@ struct Material {
     return std::sqrt((eos->reference_bulk_modulus() + 4.0 * shear_modulus() / 3.0) / rho0);
   }
 
-  // Pressure of a point: the EOS, with no tension once the point has failed.
-  double pressure(const MaterialPoint& pt) const {
-    const double p = eos->pressure(pt.rho, pt.e);
-    return pt.failed ? std::max(p, 0.0) : p;
+  // Pressure of a point: the EOS plus the bulking increment, with no tension once the point has
+  // failed.
+  double pressure(const MaterialPoint& pt) const { return pressure(pt.rho, pt.e, pt.bulking_pressure, pt.failed); }
+  double pressure(double rho, double e, double bulking_pressure, bool failed) const {
+    const double p = eos->pressure(rho, e) + bulking_pressure;
+    return failed ? std::max(p, 0.0) : p;
   }
 
   // The pointwise update after the fields were advanced (pt.rho, pt.e, pt.S hold the new
@@ -75,7 +80,8 @@ struct Material {
   //   1. pressure from the EOS; temperature from the energy (if tracked)
   //   2. a failed point keeps no deviator and no tension
   //   3. radial return of S to the flow stress; plastic strain increment
-  //   4. damage from the plastic strain increment; erosion at D = 1 if the model erodes
+  //   4. damage from the plastic strain increment; erosion at D = 1 if the model erodes;
+  //      JH-2 bulking from the flow stress the damage increment took away
   //   5. failure check (spall); a point failing now drops its deviator and tension
   UpdateResult update(MaterialPoint& pt) const;
 };

@@ -185,6 +185,11 @@ Material make_material(const std::string& name, const SceneNode& table) {
   if (auto d = table.optional_table("damage")) {
     if (d->has("type") && d->string("type") == "none") d->accept_all();  // switched off (e.g. a preset's)
     else m.damage = make_damage(*d, m.strength.get(), need_thermal);
+    // JH-2 bulking (materials/damage/johnson_holmquist2_bulking.hpp): beta, 0 (off) to 1
+    if (m.damage && m.damage->name() == "johnson_holmquist2") {
+      m.bulking.beta = d->number("bulking", 0.0, Range::closed(0.0, 1.0));  // [-]
+      m.bulking.K1 = m.eos->reference_bulk_modulus();                       // [Pa]
+    }
   }
   if (auto f = table.optional_table("failure")) m.failure = make_failure(*f, m.strength.get());
   // temperature is tracked only when a model reads it

@@ -27,8 +27,10 @@ class MaterialPackage final : public Package<Dim> {
       thermal_ |= m.needs_temperature();
       failure_ |= m.failure != nullptr;
       erodes_ |= m.damage && m.damage->erodes();
+      bulking_ |= m.has_bulking();
       pointwise_ |= m.is_plastic() || m.damage || m.failure || m.needs_temperature() || m.rho_min > 0.0;
     }
+    if (bulking_) s.require_internal("bulking_pressure");
     if (plastic_) s.require_internal("plastic_strain");
     if (damage_) s.require_internal("damage");
     if (failure_) s.require_internal("failed");
@@ -44,12 +46,12 @@ class MaterialPackage final : public Package<Dim> {
   void prepare(ParticleState<Dim>& s, double /*t*/) override {
     const std::size_t n = s.size();
     const double* failed = failure_ ? s.internal.at("failed").data() : nullptr;
+    const double* bulk = bulking_ ? s.internal.at("bulking_pressure").data() : nullptr;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const Material& mat = materials_[s.material[i]];
-      const double p = mat.eos->pressure(s.rho[i], s.e[i]);
       const bool has_failed = failed && failed[i] != 0.0;
-      s.p[i] = has_failed ? std::max(p, 0.0) : p;
+      s.p[i] = mat.pressure(s.rho[i], s.e[i], bulk ? bulk[i] : 0.0, has_failed);
       s.cs[i] = mat.sound_speed(s.rho[i], s.e[i], has_failed);
     }
   }
@@ -71,6 +73,7 @@ class MaterialPackage final : public Package<Dim> {
     double* dmg = damage_ ? s.internal.at("damage").data() : nullptr;
     double* fail = failure_ ? s.internal.at("failed").data() : nullptr;
     double* temp = thermal_ ? s.internal.at("temperature").data() : nullptr;
+    double* bulk = bulking_ ? s.internal.at("bulking_pressure").data() : nullptr;
     std::size_t failed_now = 0, eroded_now = 0;
 #pragma omp parallel for schedule(static) reduction(+ : failed_now, eroded_now)
     for (std::size_t i = 0; i < n; ++i) {
@@ -87,6 +90,7 @@ class MaterialPackage final : public Package<Dim> {
       if (dmg) pt.damage = dmg[i];
       if (fail) pt.failed = fail[i] != 0.0;
       if (temp) pt.temperature = temp[i];
+      if (bulk) pt.bulking_pressure = bulk[i];
       const UpdateResult u = mat.update(pt);
       s.p[i] = pt.p;
       if (s.has_stress()) s.S[i] = pt.S;
@@ -94,6 +98,7 @@ class MaterialPackage final : public Package<Dim> {
       if (dmg) dmg[i] = pt.damage;
       if (fail) fail[i] = pt.failed ? 1.0 : 0.0;
       if (temp) temp[i] = pt.temperature;
+      if (bulk) bulk[i] = pt.bulking_pressure;
       if (u.failed_now) ++failed_now;
       if (u.eroded_now) {
         s.removal[i] = 1;
@@ -114,7 +119,7 @@ class MaterialPackage final : public Package<Dim> {
 
  private:
   const std::vector<Material>& materials_;
-  bool plastic_ = false, damage_ = false, thermal_ = false, failure_ = false, erodes_ = false,
+  bool plastic_ = false, damage_ = false, thermal_ = false, failure_ = false, erodes_ = false, bulking_ = false,
        pointwise_ = false;
   std::size_t failed_total_ = 0;
 };

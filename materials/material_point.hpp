@@ -18,6 +18,7 @@ struct MaterialPoint {
   double eps_p = 0.0;        // equivalent plastic strain
   double damage = 0.0;       // D in [0, 1]
   double temperature = 0.0;  // [K]
+  double bulking_pressure = 0.0;  // JH-2 bulking Delta P [Pa] (materials/damage/johnson_holmquist2_bulking.hpp)
   bool failed = false;       // spalled: carries no tension and no shear from now on
 };
 

@@ -1,7 +1,8 @@
 // Damage and failure: JH-2 damage (Eq. 3) reaches D = 1 at eps_p = eps_f under constant
 // pressure, after which the strength follows the fracture curve and its cap; Johnson-Cook
 // damage (Eq. 6) accumulates at its closed-form rate for fixed triaxiality and erodes at D = 1;
-// the spall criterion fails a point below -150 MPa, which then carries no tension nor shear.
+// the spall criterion fails a point below -150 MPa, which then carries no tension nor shear;
+// JH-2 bulking books the shear energy that damage releases as pressure (energy balance).
 #define BOOST_TEST_MODULE damage
 #include <boost/test/unit_test.hpp>
 
@@ -11,6 +12,7 @@
 
 #include "core/scene.hpp"
 #include "materials/damage/johnson_cook_damage.hpp"
+#include "materials/damage/johnson_holmquist2_bulking.hpp"
 #include "materials/damage/johnson_holmquist2_damage.hpp"
 #include "materials/material.hpp"
 #include "materials/material_point_driver.hpp"
@@ -112,6 +114,61 @@ BOOST_AUTO_TEST_CASE(jh2_damage_increments_and_tension) {
   t2.p = -0.2e9;
   m2.damage->accumulate(t2, 1e-3);
   BOOST_TEST(t2.damage == 0.1, tt::tolerance(1e-13));
+}
+
+// JH-2 bulking (Johnson & Holmquist 1994; materials/damage/johnson_holmquist2_bulking.hpp): the
+// increment is the root of the energy balance (dP1 - dP0) mu + (dP1^2 - dP0^2) / (2 K1) = beta dU,
+// grows only in compression, and beta = 0 leaves the pressure alone.
+BOOST_AUTO_TEST_CASE(jh2_bulking_increment_balances_the_released_energy) {
+  const JohnsonHolmquist2Bulking b{1.0, 45.4e9};
+  for (const double mu : {1e-4, 0.0808, 0.3})
+    for (const double dP0 : {0.0, 0.2e9}) {
+      const double dU = 3e6;  // J/m^3
+      const double dP1 = b.increment(dP0, mu, dU);
+      BOOST_TEST(dP1 > dP0);
+      const double balance = (dP1 - dP0) * mu + (dP1 * dP1 - dP0 * dP0) / (2.0 * b.K1);
+      BOOST_TEST(balance == dU, tt::tolerance(1e-9));
+    }
+  BOOST_TEST(b.increment(0.1e9, -0.003, 3e6) == 0.1e9);  // tension: kept (see the header)
+  BOOST_TEST(b.increment(0.1e9, 0.05, 0.0) == 0.1e9);    // nothing released
+  const JohnsonHolmquist2Bulking half{0.5, 45.4e9};
+  const double dP = half.increment(0.0, 0.05, 3e6);
+  BOOST_TEST(dP * 0.05 + dP * dP / (2.0 * 45.4e9) == 1.5e6, tt::tolerance(1e-9));
+}
+
+// Fused silica sheared at mu = mu_HEL with beta = 1: every step that raises D books its released
+// shear energy, (sigma_y(D_old)^2 - sigma_y(D_new)^2) / (6 G) at the step's pressure, as bulking
+// pressure by the balance above; with the default beta = 0 the pressure stays P_HEL.
+BOOST_AUTO_TEST_CASE(jh2_bulking_under_shear_at_the_hel) {
+  const Material off = library_material("fused_silica_table1");
+  BOOST_TEST(!off.has_bulking());
+  for (const auto& r : shear_at_p_hel(off, 1e3, 2e-8, 6000)) BOOST_TEST(r.p == 2.92e9, tt::tolerance(1e-12));
+  const Material m = library_material("fused_silica_table1", {"damage.bulking=1.0"});
+  const auto& jh = dynamic_cast<const JohnsonHolmquist2Strength&>(*m.strength);
+  const double K1 = 45.4e9, G = 27.9e9, rate = 1e3 / std::sqrt(3.0);
+  const auto h = shear_at_p_hel(m, 1e3, 2e-8, 20000);
+  const double p_eos = h.front().p;  // P_HEL to rounding; B0 = B1 = 0: the same all along this path
+  BOOST_TEST(p_eos == 2.92e9, tt::tolerance(1e-12));
+  double dP_old = 0.0, D_old = 0.0;
+  int damaging_steps = 0;
+  for (const auto& r : h) {
+    const double dP = r.p - p_eos;
+    if (r.damage > D_old) {
+      const double p_step = p_eos + dP_old;  // the pressure the step's return map and damage saw
+      const double s0 = jh.strength(p_step, rate, D_old), s1 = jh.strength(p_step, rate, r.damage);
+      const double dU = (s0 * s0 - s1 * s1) / (6.0 * G);
+      const double balance = (dP - dP_old) * kMuHel + (dP * dP - dP_old * dP_old) / (2.0 * K1);
+      BOOST_TEST(balance == dU, tt::tolerance(1e-6));
+      ++damaging_steps;
+    } else {
+      BOOST_TEST(dP == dP_old);  // no damage, no bulking
+    }
+    dP_old = dP;
+    D_old = r.damage;
+  }
+  BOOST_TEST(damaging_steps > 10);
+  BOOST_TEST(h.back().damage == 1.0);
+  BOOST_TEST(h.back().p > 2.92e9);  // the comminuted glass carries the bulking pressure
 }
 
 BOOST_AUTO_TEST_CASE(johnson_cook_damage_rate_at_fixed_triaxiality) {
